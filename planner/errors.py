@@ -1,0 +1,87 @@
+"""Typed planner errors. Each carries a stable ``code`` and a human message.
+
+The service maps ``code`` to an HTTP status in one place; the CLI prints ``message`` and
+exits non-zero. ``details`` holds machine-readable facts (genus, branch count, layer, ...).
+"""
+from __future__ import annotations
+
+from typing import Any
+
+
+class PlanError(Exception):
+    """Base class of every error the planner raises on purpose."""
+
+    code: str = "plan_error"
+    #: True when the input (mesh or parameters) is at fault; False for internal failures
+    user_error: bool = True
+
+    def __init__(self, message: str, **details: Any) -> None:
+        super().__init__(message)
+        self.message = message
+        self.details = details
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"code": self.code, "message": self.message, "details": self.details}
+
+
+class MeshError(PlanError):
+    code = "mesh_invalid"
+
+
+class UnreadableMesh(MeshError):
+    code = "mesh_unreadable"
+
+
+class EmptyMesh(MeshError):
+    code = "mesh_empty"
+
+
+class NonFiniteMesh(MeshError):
+    code = "mesh_non_finite"
+
+
+class ZeroVolumeMesh(MeshError):
+    code = "mesh_zero_volume"
+
+
+class SeveralBodies(MeshError):
+    code = "mesh_several_bodies"
+
+
+class NonZeroGenus(MeshError):
+    code = "mesh_genus"
+
+
+class NotManifold(MeshError):
+    code = "mesh_not_manifold"
+
+
+class TooLarge(MeshError):
+    code = "mesh_too_large"
+
+
+class TooManyFaces(MeshError):
+    code = "mesh_too_many_faces"
+
+
+class ParameterError(PlanError):
+    code = "params_invalid"
+
+
+class SkeletonError(PlanError):
+    code = "skeleton_failed"
+
+
+class MultiBranch(SkeletonError):
+    code = "skeleton_multi_branch"
+
+
+class InfeasibleSequence(PlanError):
+    code = "sequence_infeasible"
+
+
+class VerificationFailed(PlanError):
+    """The planner's own check of a finished plan found a violation (a bug, not bad input)."""
+
+    code = "plan_verification_failed"
+    user_error = False

@@ -1,0 +1,329 @@
+"""Intake: read, validate, repair and orient a mesh (spec §2 "Intake").
+
+Output is an :class:`Intake`: the :class:`~planner.part.Part` in the plate frame, the 4×4
+transform from the file's coordinates (after unit scaling) to the plate frame, and a report
+(statistics, every repair made, warnings). Errors are the typed ones of
+:mod:`planner.errors`, each with a message a user can act on.
+"""
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+import numpy as np
+import trimesh
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import ConvexHull
+from scipy.spatial.transform import Rotation
+
+from . import errors
+from .mesh_io import RawMesh, read_mesh, read_mesh_bytes
+from .params import PlanParams
+from .part import Part
+
+#: boundary loops shorter than this fraction of the bounding-box diagonal are holes to fill
+SMALL_HOLE_FRACTION = 0.05
+#: bodies with less than this fraction of the total area are stray fragments (dropped)
+FRAGMENT_AREA_FRACTION = 1e-3
+#: flat faces within this relative area of the largest compete on closeness to -Z
+BASE_AREA_TIE = 0.02
+
+
+@dataclass
+class Intake:
+    part: Part
+    transform: np.ndarray                   # (4, 4) file (unit-scaled) -> plate frame
+    sha256: str
+    report: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def warnings(self) -> list[str]:
+        return self.report.get("warnings", [])
+
+
+def intake_file(path: str, params: Optional[PlanParams] = None) -> Intake:
+    raw, data = read_mesh(path)
+    return intake_raw(raw, hashlib.sha256(data).hexdigest(), params or PlanParams(), source=str(path))
+
+
+def intake_bytes(data: bytes, name: str, params: Optional[PlanParams] = None) -> Intake:
+    raw = read_mesh_bytes(data, name)
+    return intake_raw(raw, hashlib.sha256(data).hexdigest(), params or PlanParams(), source=name)
+
+
+def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") -> Intake:
+    repairs: list[dict[str, Any]] = []
+    warnings: list[str] = []
+    v = raw.vertices
+    f = raw.faces
+    if not np.all(np.isfinite(v)):
+        bad = int((~np.isfinite(v).all(axis=1)).sum())
+        raise errors.NonFiniteMesh(f"{bad} vertices have non-finite coordinates (NaN or infinity)",
+                                   vertices=bad)
+    if len(f) > params.max_faces:
+        raise errors.TooManyFaces(
+            f"the mesh has {len(f)} faces, more than the limit of {params.max_faces} (parameter max_faces)",
+            faces=int(len(f)), limit=params.max_faces)
+    v = v * params.unit_scale
+    stats_in = {"vertices": int(len(v)), "faces": int(len(f)), "format": raw.file_format}
+
+    mesh = trimesh.Trimesh(v, f, process=False, validate=False)
+    mesh = _repair(mesh, repairs, params.repair)
+    if len(mesh.faces) == 0:
+        raise errors.ZeroVolumeMesh("every face of the mesh is degenerate (zero area)")
+
+    # bodies -----------------------------------------------------------------------
+    labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
+    n_bodies = int(labels.max() + 1) if len(labels) else 0
+    if n_bodies > 1:
+        area = np.bincount(labels, weights=mesh.area_faces)
+        keep = area >= FRAGMENT_AREA_FRACTION * area.sum()
+        if keep.sum() > 1:
+            sizes = sorted((int(c) for c in np.bincount(labels)[keep]), reverse=True)
+            raise errors.SeveralBodies(
+                f"the mesh has {int(keep.sum())} separate bodies (faces per body: {sizes[:8]}); only one "
+                "body per job is supported: join them into one solid or submit them separately",
+                bodies=int(keep.sum()), faces_per_body=sizes)
+        if not params.repair:
+            raise errors.SeveralBodies(f"the mesh has {n_bodies} bodies, {n_bodies - 1} of them tiny fragments "
+                                       "(enable repair to drop them)", bodies=n_bodies)
+        main = int(np.argmax(area))
+        mesh.update_faces(labels == main)
+        mesh.remove_unreferenced_vertices()
+        repairs.append({"repair": "dropped_fragments", "count": n_bodies - 1,
+                        "message": f"dropped {n_bodies - 1} stray fragment(s) with < 0.1 % of the area"})
+
+    # manifoldness and boundary ------------------------------------------------------
+    edges_sorted = np.sort(mesh.edges, axis=1)
+    _, counts = np.unique(edges_sorted, axis=0, return_counts=True)
+    if np.any(counts > 2):
+        raise errors.NotManifold(f"{int((counts > 2).sum())} edges are shared by more than two faces "
+                                 "(non-manifold); the part must be a single manifold surface",
+                                 edges=int((counts > 2).sum()))
+    diag = float(np.linalg.norm(mesh.extents))
+    verts, faces, virtual, rims, filled = _close(mesh.vertices, mesh.faces, SMALL_HOLE_FRACTION * diag,
+                                                   params.repair)
+    if filled:
+        repairs.append({"repair": "filled_holes", "count": filled,
+                        "message": f"filled {filled} small hole(s) (boundary loops shorter than "
+                                   f"{SMALL_HOLE_FRACTION:.0%} of the size)"})
+    if rims:
+        warnings.append(f"the mesh is open: {rims} boundary loop(s) left open as rims (no roof there); "
+                        "the planner closes them virtually for volumes")
+
+    # genus on the closed surface: chi = V - E + F = 2 - 2g
+    ef = np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+    n_edges = len(np.unique(ef, axis=0))
+    chi = len(verts) - n_edges + len(faces)
+    genus = (2 - chi) // 2
+    if genus > 0:
+        raise errors.NonZeroGenus(
+            f"the part has genus {genus} ({genus} through-hole{'s' if genus > 1 else ''} or handle"
+            f"{'s' if genus > 1 else ''}); only genus-0 parts are supported (the paper's stated limitation)",
+            genus=int(genus))
+    if chi != 2:
+        raise errors.NotManifold(f"the surface is not a closed manifold sphere (Euler characteristic {chi})",
+                                 euler=int(chi))
+
+    # orientation: outward normals (positive volume)
+    vol = _volume(verts, faces)
+    if vol < 0:
+        faces = faces[:, ::-1].copy()
+        vol = -vol
+        if not rims:
+            repairs.append({"repair": "inverted_normals", "message": "face normals pointed inwards: flipped"})
+    scale = float(np.max(np.ptp(verts, axis=0)))
+    if not np.isfinite(vol) or vol <= 1e-9 * max(scale, 1e-12) ** 3 or scale <= 0:
+        raise errors.ZeroVolumeMesh(f"the mesh encloses no volume ({vol:.3g} mm³): it is flat or degenerate",
+                                    volume=float(vol))
+
+    # orient and place ----------------------------------------------------------------
+    rot, how = _orientation(verts, faces, virtual, params)
+    vr = verts @ rot.T
+    base_z = vr[:, 2].min()
+    low = vr[:, 2] <= base_z + 1e-6 * scale + 1e-9
+    cx, cy = vr[low, 0].mean(), vr[low, 1].mean()
+    shift = np.array([-cx, -cy, -base_z])
+    vr = vr + shift
+    T = np.eye(4)
+    T[:3, :3] = rot
+    T[:3, 3] = shift
+    extents = np.ptp(vr, axis=0)
+    bv = np.asarray(params.build_volume, float)
+    if np.any(extents > bv + 1e-9):
+        raise errors.TooLarge(
+            f"the part measures {extents[0]:.1f} × {extents[1]:.1f} × {extents[2]:.1f} mm, larger than the build "
+            f"volume {bv[0]:g} × {bv[1]:g} × {bv[2]:g} mm (check the units: now '{params.units}')",
+            extents=extents.round(3).tolist(), build_volume=bv.tolist())
+    size = float(extents.max())
+    if size < 5.0:
+        warnings.append(f"the part is only {size:.3g} mm long: are the units right? (units='{params.units}'; "
+                        "a file in inches or metres needs units=inch or units=m)")
+    elif size > 2000.0:
+        warnings.append(f"the part is {size:.0f} mm long: are the units right? (units='{params.units}')")
+
+    part = Part(vertices=vr, faces=faces, virtual=virtual, open_rims=rims)
+    real = ~virtual
+    report = {
+        "source": source,
+        "input": stats_in,
+        "units": params.units,
+        "unit_scale": params.unit_scale,
+        "vertices": int(len(vr)),
+        "faces": int(real.sum()),
+        "virtual_cap_faces": int(virtual.sum()),
+        "open": bool(rims > 0),
+        "open_rims": int(rims),
+        "watertight_input": bool(rims == 0 and not filled),
+        "genus": int(genus),
+        "bodies": 1,
+        "volume": float(vol),
+        "area": float(part.face_areas[real].sum()),
+        "bounds": part.bounds.round(6).tolist(),
+        "extents": extents.round(6).tolist(),
+        "orientation": how,
+        "repairs": repairs,
+        "warnings": warnings,
+    }
+    return Intake(part=part, transform=T, sha256=sha256, report=report)
+
+
+def _repair(mesh: trimesh.Trimesh, repairs: list, allowed: bool) -> trimesh.Trimesh:
+    n0 = len(mesh.vertices)
+    mesh.merge_vertices(digits_vertex=None)
+    merged = n0 - len(mesh.vertices)
+    area = mesh.area_faces
+    faces = mesh.faces
+    degenerate = (area <= 1e-12 * max(mesh.scale, 1e-12) ** 2) | (faces[:, 0] == faces[:, 1]) | \
+        (faces[:, 1] == faces[:, 2]) | (faces[:, 0] == faces[:, 2])
+    key = np.sort(faces, axis=1)
+    _, first = np.unique(key, axis=0, return_index=True)
+    duplicate = np.ones(len(faces), bool)
+    duplicate[first] = False
+    drop = degenerate | duplicate
+    needs = merged or drop.any()
+    if needs and not allowed:
+        raise errors.MeshError("the mesh needs repair (duplicate vertices, degenerate or duplicate faces) "
+                               "and repair is disabled")
+    if merged:
+        repairs.append({"repair": "merged_vertices", "count": int(merged),
+                        "message": f"merged {merged} duplicate vertices"})
+    if drop.any():
+        mesh.update_faces(~drop)
+        mesh.remove_unreferenced_vertices()
+        if degenerate.any():
+            repairs.append({"repair": "removed_degenerate_faces", "count": int(degenerate.sum()),
+                            "message": f"removed {int(degenerate.sum())} degenerate (zero-area) faces"})
+        if (duplicate & ~degenerate).any():
+            c = int((duplicate & ~degenerate).sum())
+            repairs.append({"repair": "removed_duplicate_faces", "count": c,
+                            "message": f"removed {c} duplicate faces"})
+    if len(mesh.faces) and not mesh.is_winding_consistent:
+        if not allowed:
+            raise errors.MeshError("the faces' winding is inconsistent and repair is disabled")
+        trimesh.repair.fix_winding(mesh)
+        repairs.append({"repair": "fixed_winding", "message": "made the faces' winding consistent"})
+    return mesh
+
+
+def _close(v: np.ndarray, f: np.ndarray, small: float, allowed: bool):
+    """Cap every boundary loop with a fan around its centroid.
+
+    Returns vertices, faces, the virtual-face mask, the number of open rims (large loops,
+    caps virtual) and of filled holes (small loops, caps real: a repair).
+    """
+    directed = f[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)
+    nv = len(v)
+    key = directed[:, 0] * nv + directed[:, 1]
+    rkey = directed[:, 1] * nv + directed[:, 0]
+    boundary = directed[~np.isin(key, rkey)]
+    if len(boundary) == 0:
+        return v, f, np.zeros(len(f), bool), 0, 0
+    g = coo_matrix((np.ones(len(boundary)), (boundary[:, 0], boundary[:, 1])), shape=(nv, nv))
+    _, lab = connected_components(g, directed=False)
+    loop_of_edge = lab[boundary[:, 0]]
+    loops, loop_idx = np.unique(loop_of_edge, return_inverse=True)
+    nl = len(loops)
+    length = np.bincount(loop_idx, weights=np.linalg.norm(v[boundary[:, 0]] - v[boundary[:, 1]], axis=1),
+                         minlength=nl)
+    cnt = np.bincount(loop_idx, minlength=nl)
+    centre = np.stack([np.bincount(loop_idx, weights=v[boundary[:, 0], k], minlength=nl) for k in range(3)], 1)
+    centre /= cnt[:, None]
+    is_small = length < small
+    if is_small.any() and not allowed:
+        raise errors.MeshError(f"the mesh has {int(is_small.sum())} small hole(s) and repair is disabled")
+    new_v = np.vstack([v, centre])
+    c_idx = nv + loop_idx
+    cap = np.stack([c_idx, boundary[:, 1], boundary[:, 0]], axis=1)
+    faces = np.vstack([f, cap])
+    virtual = np.concatenate([np.zeros(len(f), bool), ~is_small[loop_idx]])
+    return new_v, faces, virtual, int((~is_small).sum()), int(is_small.sum())
+
+
+def _volume(v: np.ndarray, f: np.ndarray) -> float:
+    t = v[f]
+    return float(np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum() / 6.0)
+
+
+def _orientation(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, params: PlanParams):
+    """Rotation (3, 3) taking the file frame to the plate frame, and a description."""
+    if params.rotation is not None:
+        r = np.asarray(params.rotation, float)
+        if r.size == 3:
+            rot = Rotation.from_euler("xyz", r, degrees=True).as_matrix()
+        else:
+            rot = r.reshape(3, 3)
+            if not np.allclose(rot @ rot.T, np.eye(3), atol=1e-6) or np.linalg.det(rot) < 0:
+                raise errors.ParameterError("rotation: the 3×3 matrix is not a proper rotation")
+        return rot, {"mode": "given", "rotation": rot.round(12).tolist()}
+    mesh = trimesh.Trimesh(v, f[~virtual], process=False)
+    normals, areas, anchors = _flat_clusters(mesh)
+    scale = float(np.max(np.ptp(v, axis=0)))
+    best = None
+    if len(areas):
+        # a base must be a supporting plane: nothing of the part below it (hull vertices suffice)
+        try:
+            hull_v = v[ConvexHull(v).vertices]
+        except Exception:
+            hull_v = v
+        off = hull_v @ normals.T - np.einsum("ij,ij->i", anchors, normals)[None, :]
+        support = off.max(axis=0) <= 1e-6 * scale + 1e-9
+        cand = np.flatnonzero(support & (areas > 0))
+        if len(cand):
+            amax = areas[cand].max()
+            near = cand[areas[cand] >= (1 - BASE_AREA_TIE) * amax]
+            # among (near-)equal candidates keep the one closest to the file's own down (-Z)
+            best = near[np.argmax(-normals[near, 2])]
+    if best is None:
+        return np.eye(3), {"mode": "as_is", "reason": "no flat face on the convex hull"}
+    m = normals[best]
+    rot = trimesh.geometry.align_vectors(m, [0.0, 0.0, -1.0])[:3, :3]
+    return rot, {"mode": "largest_flat_base", "base_area": float(areas[best]),
+                 "base_normal_in_file": m.round(9).tolist()}
+
+
+def _flat_clusters(mesh: trimesh.Trimesh):
+    """Normals, areas and a point of each set of coplanar faces (same plane within 1e-4 of the size).
+
+    Vectorised: faces are grouped by their quantised unit normal and plane offset.
+    """
+    n = mesh.face_normals
+    area = mesh.area_faces
+    ok = area > 0
+    if not ok.any():
+        return np.zeros((0, 3)), np.zeros(0), np.zeros((0, 3))
+    scale = max(float(mesh.scale), 1e-12)
+    d = np.einsum("ij,ij->i", n, mesh.triangles_center)
+    key = np.column_stack([np.round(n * 1e4), np.round(d / scale * 1e4)])[ok]
+    _, inv = np.unique(key, axis=0, return_inverse=True)
+    inv = inv.ravel()
+    k = inv.max() + 1
+    areas = np.bincount(inv, weights=area[ok], minlength=k)
+    normals = np.stack([np.bincount(inv, weights=(n[ok, j] * area[ok]), minlength=k) for j in range(3)], 1)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    centres = np.stack([np.bincount(inv, weights=(mesh.triangles_center[ok, j] * area[ok]), minlength=k)
+                        for j in range(3)], 1) / areas[:, None]
+    top = np.argsort(areas)[-512:]
+    return normals[top], areas[top], centres[top]

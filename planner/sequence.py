@@ -1,0 +1,356 @@
+"""Greedy optimisation of the variable-direction planar slicer sequence (paper §4.2).
+
+Each step maximises Vol(S, S0) over the next plane P subject to
+  * the thickness band: k_min <= k_v <= k_max at every point v of the section of P, with
+    k_v = ((v - p0)·n0) / (n·n0) (spec §2, our reading of Eq. 6);
+  * the support-free cone: n ∈ Φ(N(S0)) (Eqs. 7-8), and every facet that actually lies
+    between P0 and P (near the new layer) self-supported under n;
+  * t > t(S0): P crosses the skeleton D after the previous plane.
+
+Search (our resolution of "search over (t, n)"). A plane near P0 is written in P0's frame
+(u, v, n0) at the section centroid o as the height field h(ξ, η) = c + aξ + bη, i.e.
+n ∝ n0 - a·u - b·v. Planes through D(t) with normal n and these (c, a, b) are the same
+3-parameter family. In (c, a, b)
+  * "the section of P lies between the heights k_min and k_max" becomes linear: P must
+    pass above the contour of the part at height k_min and below the contour at k_max;
+  * each cap n·m >= -sin α becomes a half-plane in (a, b) (exact up to the factor
+    |n0 - a u - b v| = 1/(n·n0), carried from the previous iterate);
+  * Vol(S, S0) is, to first order, A·c + M_ξ·a + M_η·b (area and moments of S0).
+So each step is a 3-variable linear program (HiGHS). The solution is then checked exactly
+(section of P, thickness at every section vertex, overhang of every facet between the
+planes); violating points and facets are added as cuts and the LP is solved again, until
+the exact check passes within ``search_tolerance``. A layer that fails the exact check is
+never emitted. When no plane satisfies the constraints the plan fails with the layer
+index and the reason (e.g. the tilt the cone needs against the tilt the band allows).
+
+The sequence ends when the whole part lies below the last plane: the last plane passes
+``tol.top`` below the part's highest point along its normal (the top of a closed part, the
+open rim of an open one), so the last layer is not empty.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Optional
+
+import numpy as np
+from scipy.optimize import linprog
+from scipy.spatial import cKDTree
+
+from .cone import SupportCone
+from .constants import tol
+from .errors import InfeasibleSequence
+from .frames import plane_frame, unit
+from .neighbourhood import neighbourhood, plate_faces
+from .params import PlanParams
+from .part import Part
+from .section import PolygonWithHoles, section_area_moments, section_polygons, section_segments
+from .skeleton import Skeleton
+from .volume import volume_below
+
+ProgressFn = Callable[[float, str], None]
+
+
+@dataclass
+class Layer:
+    index: int
+    t: float
+    origin: np.ndarray
+    normal: np.ndarray
+    k_min: float
+    k_max: float
+    volume: float
+    polygons: list[PolygonWithHoles]          # region R(S), 2-D in the layer's plane frame at origin
+    cone_ok: bool = True
+    overhang_worst_deg: float = -90.0         # worst facet beyond α (<= 0 is fine)
+    iterations: int = 1
+    extras: dict = field(default_factory=dict)
+
+    def region_3d(self) -> list[dict]:
+        u, v = plane_frame(self.normal)
+        o = self.origin
+        lift = lambda p: (o + p[:, :1] * u + p[:, 1:2] * v)
+        return [{"outer": lift(p.outer), "holes": [lift(h) for h in p.holes]} for p in self.polygons]
+
+
+@dataclass
+class SequenceResult:
+    layers: list[Layer]
+    stats: dict
+
+
+class _Cuts:
+    """Linear constraints A x <= b on x = (c, a, b)."""
+
+    def __init__(self) -> None:
+        self.rows: list[np.ndarray] = []
+        self.rhs: list[np.ndarray] = []
+
+    def add(self, A: np.ndarray, b: np.ndarray) -> None:
+        if len(A):
+            self.rows.append(np.asarray(A, float).reshape(-1, 3))
+            self.rhs.append(np.asarray(b, float).ravel())
+
+    def matrices(self):
+        if not self.rows:
+            return np.zeros((0, 3)), np.zeros(0)
+        return np.vstack(self.rows), np.concatenate(self.rhs)
+
+
+def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
+                  progress: Optional[ProgressFn] = None) -> SequenceResult:
+    p = params
+    kmin, kmax = p.k_min, p.k_max
+    alpha_eff = p.overhang_angle - p.overhang_margin
+    sin_eff = math.sin(math.radians(alpha_eff))
+    sin_alpha = math.sin(math.radians(p.overhang_angle))
+    tan_step = math.tan(math.radians(p.max_step_tilt))
+    cos_tilt = math.cos(math.radians(p.max_tilt))
+    eps_k = max(tol.thickness, 0.2 * p.search_tolerance)
+    real_mask = ~part.virtual & ~plate_faces(part)
+    edge_len = float(np.median(part.edge_lengths))
+    z = np.array([0.0, 0.0, 1.0])
+    total_height = float(part.bounds[1, 2])
+
+    # P0: the plate
+    p0 = np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0])
+    n0 = z.copy()
+    t0 = 0.0
+    V0 = 0.0
+    layers: list[Layer] = []
+    t_start = time.perf_counter()
+    lp_solves = 0
+    while True:
+        i = len(layers)
+        if i >= p.max_layers:
+            raise InfeasibleSequence(f"the plan exceeds max_layers = {p.max_layers} at layer {i}", layer=i)
+        u, v = plane_frame(n0)
+        h = (part.vertices - p0) @ n0                      # heights above P0 along n0
+        # the section S0 (the plate section is taken just above z = 0)
+        lift = tol.plate if i == 0 else 0.0
+        seg0 = section_segments(part, p0 + lift * n0, n0, s=h - lift)
+        if len(seg0) == 0:
+            raise InfeasibleSequence(f"layer {i}: the previous plane no longer cuts the part", layer=i)
+        area0, mom0 = section_area_moments(seg0, p0, n0)
+        o = p0 + (mom0[0] / area0) * u + (mom0[1] / area0) * v if area0 > 0 else seg0.a.mean(axis=0)
+        h_top = float(h.max())
+        top_v = part.vertices[int(np.argmax(h))]
+
+        def xy(pts):
+            d = pts - o
+            return d @ u, d @ v
+
+        cuts = _Cuts()
+        # thickness band: the contours at heights k_min and k_max
+        s_est = 1.0
+        seg_lo = section_segments(part, p0 + (kmin + eps_k) * n0, n0, s=h - (kmin + eps_k))
+        seg_hi = section_segments(part, p0 + (kmax - eps_k) * n0, n0, s=h - (kmax - eps_k))
+        lo_pts, hi_pts = seg_lo.edge_points, seg_hi.edge_points
+        oh = float((o - p0) @ n0)
+        final = len(hi_pts) == 0
+
+        # the cone of N(S0)
+        nb = neighbourhood(part, p0, n0, p.geodesic_radius, s=h)
+        nb = nb[real_mask[nb]]
+        cone_normals = part.face_normals[nb]
+
+        def add_cone(ms: np.ndarray, s_factor: float) -> None:
+            mu, mv, mn = ms @ u, ms @ v, ms @ n0
+            A = np.column_stack([np.zeros(len(ms)), mu, mv])
+            cuts.add(A, mn + (sin_eff - tol.cone) * s_factor)
+
+        def add_band(pts_lo, pts_hi, s_factor):
+            if len(pts_hi):
+                x, y = xy(pts_hi)
+                cuts.add(np.column_stack([np.ones_like(x), x, y]), np.full(len(x), kmax / s_factor - eps_k - oh))
+            if len(pts_lo):
+                x, y = xy(pts_lo)
+                cuts.add(-np.column_stack([np.ones_like(x), x, y]), -np.full(len(x), kmin / s_factor + eps_k - oh))
+
+        add_band(lo_pts, hi_pts, 1.0)
+        add_cone(_dedupe(cone_normals), 1.0)
+        # never build downwards / beyond max_tilt: n·z >= cos(max_tilt)
+        zu, zv, zn = z @ u, z @ v, z @ n0
+        cuts.add(np.array([[0.0, zu, zv]]), np.array([zn - max(cos_tilt, 1e-6)]))
+        # leave at least k_min for a last layer: stay k_min below the top, or take it all
+        if not final and h_top < kmax + 2 * kmin:
+            x, y = xy(top_v[None, :])
+            cuts.add(np.array([[1.0, x[0], y[0]]]), np.array([h_top - 1.5 * kmin - oh - eps_k]))
+
+        objective = -np.array([area0, mom0[0] - area0 * ((o - p0) @ u), mom0[1] - area0 * ((o - p0) @ v)])
+        bounds = [(None, None), (-tan_step, tan_step), (-tan_step, tan_step)]
+
+        def plane_of(x):
+            c, a, bb = x
+            n = unit(n0 - a * u - bb * v)
+            q = p0 + ((o - p0) - ((o - p0) @ n0) * n0) + (oh + c) * n0
+            if final:
+                # through the highest remaining point along n, tol.top below it
+                top = float(((part.vertices - q) @ n).max())
+                q = q + (top - tol.top) * n
+            return q, n
+
+        def exact(q, n):
+            """Exact check of the plane (q, n): returns (ok, data)."""
+            s_fac = 1.0 / float(n @ n0)
+            sP = (part.vertices - q) @ n
+            segP = section_segments(part, q, n, s=sP)
+            if len(segP) == 0:
+                return False, None
+            pts = segP.edge_points
+            k = ((pts - p0) @ n0) * s_fac
+            bad_hi = k > kmax - 0.5 * eps_k
+            bad_lo = k < kmin + 0.5 * eps_k
+            # facets deposited by this layer: between the planes and near its section
+            cent = part.centroids
+            between = (((cent - p0) @ n0) >= -1e-3) & (((cent - q) @ n) <= 1e-3) & real_mask
+            idx = np.flatnonzero(between)
+            if len(idx):
+                d_near = cKDTree(pts).query(cent[idx], distance_upper_bound=kmax + 3 * edge_len)[0]
+                idx = idx[np.isfinite(d_near)]
+            dots = part.face_normals[idx] @ n
+            bad_f = dots < -sin_eff + 0.5 * tol.cone
+            # the previous section must lie below P (planes do not cross in the part)
+            above0 = ((seg0.edge_points - q) @ n) >= 0 if i > 0 else np.zeros(len(seg0.edge_points), bool)
+            ok = not (bad_hi.any() or bad_lo.any() or bad_f.any() or above0.any())
+            return ok, dict(segP=segP, sP=sP, k=k, dots=dots, pts=pts, bad_hi=bad_hi, bad_lo=bad_lo,
+                            bad_f=idx[bad_f], above0=above0, s_fac=s_fac)
+
+        accepted = None
+        x_last = None
+        for it in range(12):
+            A, b = cuts.matrices()
+            if final:
+                x = _final_plane(part, h, p0, n0, u, v, o, oh, A, b, bounds)
+            else:
+                res = linprog(objective, A_ub=A, b_ub=b, bounds=bounds, method="highs")
+                x = res.x if res.status == 0 else None
+            lp_solves += 1
+            if x is None:
+                break
+            x_last = x
+            q, n = plane_of(x)
+            ok, d = exact(q, n)
+            if d is None:
+                break
+            if ok:
+                accepted = (q, n, d, it + 1)
+                break
+            if final and (d["bad_hi"].any() or d["bad_lo"].any()) and not len(d["bad_f"]):
+                k = d["k"]
+                raise InfeasibleSequence(
+                    f"layer {i}: the last layer over the top would be {k.min():.3f}–{k.max():.3f} mm thick, outside "
+                    f"[{kmin:g}, {kmax:g}] mm", layer=i, k_min=float(k.min()), k_max=float(k.max()))
+            add_band(d["pts"][d["bad_lo"]], d["pts"][d["bad_hi"]], d["s_fac"])
+            if len(d["bad_f"]):
+                add_cone(part.face_normals[d["bad_f"]], d["s_fac"])
+            if d["above0"].any():
+                add_band(seg0.edge_points[d["above0"]], np.zeros((0, 3)), d["s_fac"])
+        if accepted is None and not final:
+            # the facets a layer deposits depend on where its plane lies (a thin slot can be
+            # crossed in one layer but not entered): scan the offset at search_tolerance steps
+            accepted = _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, p.search_tolerance,
+                                     cone_normals, alpha_eff, tan_step)
+            lp_solves += 1
+        if accepted is None:
+            raise _infeasible(i, part, p0, n0, cone_normals, alpha_eff, kmin, kmax, lo_pts, hi_pts,
+                              final, h_top)
+        q, n, d, iters = accepted
+        segP, sP, k, dots = d["segP"], d["sP"], d["k"], d["dots"]
+        t = skeleton.first_crossing(q, n, t0)
+        if t is None or t <= t0:
+            t = t0 + 1e-6
+            origin = q
+        else:
+            origin = skeleton(t)[0]
+            origin = origin - ((origin - q) @ n) * n
+        V = volume_below(part, origin, n)
+        polys, _ = section_polygons(part, origin, n)
+        worst = float(np.degrees(np.arcsin(np.clip(-dots.min(), -1, 1))) - p.overhang_angle) if len(dots) else -90.0
+        layer = Layer(index=i, t=float(t), origin=origin, normal=n, k_min=float(k.min()), k_max=float(k.max()),
+                      volume=float(V - V0), polygons=polys, cone_ok=bool(len(dots) == 0 or dots.min() >= -sin_alpha),
+                      overhang_worst_deg=worst, iterations=iters)
+        layers.append(layer)
+        if progress is not None:
+            frac = min(0.999, float(origin[2]) / max(total_height, 1e-9))
+            progress(frac, f"layer {i}: t={t:.4f} tilt={math.degrees(math.acos(np.clip(n[2], -1, 1))):.2f}° "
+                           f"k=[{k.min():.3f}, {k.max():.3f}]")
+        p0, n0, t0, V0 = origin, n, float(t), V
+        if final or float(sP.max()) <= tol.top + 1e-9:
+            break
+    # normalise t so the last layer sits at t = 1 when the tip extension was used
+    stats = {"layers": len(layers), "lp_solves": lp_solves, "seconds": time.perf_counter() - t_start,
+             "t_last": layers[-1].t if layers else 0.0}
+    return SequenceResult(layers=layers, stats=stats)
+
+
+def _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, step, cone_normals, alpha_eff, tan_step):
+    """Fallback search: for a few directions (the last LP iterate, the previous direction and the
+    cone's direction closest to it), scan the offset c from the thickest layer down to the thinnest
+    and take the first plane that passes the exact check."""
+    dirs = []
+    if x_last is not None:
+        dirs.append((float(x_last[1]), float(x_last[2])))
+    dirs.append((0.0, 0.0))
+    need = SupportCone.from_facets(cone_normals, alpha_eff).closest(n0, margin=tol.cone)
+    if need is not None:
+        w = need / float(need @ n0)
+        a, b = -float(w @ u), -float(w @ v)
+        if max(abs(a), abs(b)) <= tan_step:
+            dirs.append((a, b))
+    cs = np.arange(kmax, kmin - 1e-12, -max(step, (kmax - kmin) / 400.0))
+    for a, b in dirs:
+        for c in cs:
+            q, n = plane_of(np.array([c, a, b]))
+            ok, d = exact(q, n)
+            if ok:
+                return q, n, d, -1
+    return None
+
+
+def _dedupe(normals: np.ndarray) -> np.ndarray:
+    if not len(normals):
+        return normals
+    return np.unique(np.round(normals, 6), axis=0)
+
+
+def _final_plane(part, h, p0, n0, u, v, o, oh, A, b, bounds):
+    """The last layer: keep the direction as close to n0 as the cuts allow (any c)."""
+    if len(A):
+        # minimise |a| + |b| subject to the cone cuts (rows with c-coefficient 0)
+        cone_rows = np.abs(A[:, 0]) < 1e-15
+        Ac, bc = A[cone_rows], b[cone_rows]
+        # variables (c, a, b, ta, tb): min ta + tb, |a| <= ta, |b| <= tb
+        nA = np.zeros((len(Ac) + 4, 5))
+        nb = np.zeros(len(Ac) + 4)
+        nA[: len(Ac), :3] = Ac
+        nb[: len(Ac)] = bc
+        nA[len(Ac) + 0, [1, 3]] = [1, -1]
+        nA[len(Ac) + 1, [1, 3]] = [-1, -1]
+        nA[len(Ac) + 2, [2, 4]] = [1, -1]
+        nA[len(Ac) + 3, [2, 4]] = [-1, -1]
+        res = linprog([0, 0, 0, 1, 1], A_ub=nA, b_ub=nb, bounds=[(0, 0)] + list(bounds[1:]) + [(0, None)] * 2,
+                      method="highs")
+        if res.status != 0:
+            return None
+        return np.array([0.0, res.x[1], res.x[2]])
+    return np.zeros(3)
+
+
+def _infeasible(i, part, p0, n0, cone_normals, alpha_eff, kmin, kmax, lo_pts, hi_pts, final, h_top):
+    cone = SupportCone.from_facets(cone_normals, alpha_eff)
+    need = cone.closest(n0)
+    pts = np.vstack([lo_pts, hi_pts]) if len(lo_pts) or len(hi_pts) else np.zeros((0, 3))
+    span = float(np.ptp(pts - p0, axis=0).max()) if len(pts) else 0.0
+    allow = math.degrees(math.atan2(kmax - kmin, max(span, 1e-9)))
+    if need is None:
+        return InfeasibleSequence(
+            f"layer {i}: no build direction makes the facets above the previous layer support-free "
+            f"(α = {alpha_eff:g}°): the part has a downward-facing feature there", layer=i, reason="cone_empty")
+    tilt = math.degrees(math.acos(np.clip(need @ n0, -1, 1)))
+    return InfeasibleSequence(
+        f"layer {i}: no feasible next slicer: the support-free cone needs the build direction to tilt by at "
+        f"least {tilt:.2f}° from the previous one, but the thickness band [{kmin:g}, {kmax:g}] mm over a "
+        f"{span:.1f} mm section allows only about {allow:.2f}° per layer", layer=i, reason="tilt_exceeds_band",
+        tilt_needed_deg=tilt, tilt_allowed_deg=allow)

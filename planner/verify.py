@@ -1,0 +1,66 @@
+"""The planner's own check of a finished sequence (spec §2 "Validation").
+
+Recomputes from the layers and the part: thickness range of every layer's section along its
+normal, the overhang of every facet between consecutive planes near the layer, the volume
+balance, the order of t and the coverage of the top. Any violation fails the plan.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from .errors import VerificationFailed
+from .neighbourhood import plate_faces
+from .params import PlanParams
+from .part import Part
+from .sequence import Layer
+
+TOL = 1e-4
+
+
+def verify_layers(part: Part, layers: list[Layer], params: PlanParams) -> dict:
+    kmin, kmax = params.k_min, params.k_max
+    sin_a = math.sin(math.radians(params.overhang_angle))
+    real = ~part.virtual & ~plate_faces(part)
+    cent, fn = part.centroids, part.face_normals
+    edge = float(np.median(part.edge_lengths))
+    prev_o, prev_n, prev_t = np.zeros(3), np.array([0.0, 0.0, 1.0]), -1.0
+    problems: list[str] = []
+    worst_dot = 1.0
+    for L in layers:
+        n = L.normal
+        pts = np.vstack([np.vstack([p["outer"]] + p["holes"]) for p in L.region_3d()]) if L.polygons else None
+        if pts is None or not len(pts):
+            problems.append(f"layer {L.index}: empty region")
+            continue
+        k = ((pts - prev_o) @ prev_n) / (n @ prev_n)
+        if k.min() < kmin - TOL or k.max() > kmax + TOL:
+            problems.append(f"layer {L.index}: thickness {k.min():.4f}–{k.max():.4f} outside [{kmin:g}, {kmax:g}]")
+        between = (((cent - prev_o) @ prev_n) >= -1e-3) & (((cent - L.origin) @ n) <= 1e-3) & real
+        idx = np.flatnonzero(between)
+        if len(idx):
+            near = np.isfinite(cKDTree(pts).query(cent[idx], distance_upper_bound=kmax + 3 * edge)[0])
+            d = fn[idx[near]] @ n
+            if len(d):
+                worst_dot = min(worst_dot, float(d.min()))
+                if d.min() < -sin_a - 1e-6:
+                    problems.append(f"layer {L.index}: a facet overhangs by {math.degrees(math.asin(-d.min())):.3f}° "
+                                    f"(limit {params.overhang_angle:g}°)")
+        if L.t <= prev_t:
+            problems.append(f"layer {L.index}: t does not increase ({L.t} after {prev_t})")
+        prev_o, prev_n, prev_t = L.origin, n, L.t
+    above = float(((part.vertices - prev_o) @ prev_n).max()) if layers else math.inf
+    if above > 0.5 * kmin:
+        problems.append(f"the part reaches {above:.3f} mm above the last plane")
+    vol = float(sum(L.volume for L in layers))
+    rel = abs(vol - part.volume) / part.volume
+    if rel > 0.005:
+        problems.append(f"layer volumes sum to {vol:.2f} mm³ against the part's {part.volume:.2f} mm³")
+    summary = {"layers": len(layers), "volume_sum": vol, "part_volume": part.volume, "volume_rel_error": rel,
+               "worst_overhang_dot": worst_dot, "above_last_plane": above, "problems": problems,
+               "ok": not problems}
+    if problems:
+        raise VerificationFailed("the plan failed its own check: " + "; ".join(problems[:5]), problems=problems)
+    return summary

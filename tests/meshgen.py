@@ -1,0 +1,111 @@
+"""Test meshes built in code: columns swept along centrelines (parallel-transport frames, so no
+twist or folds), with a flat base on z = 0 and a flat cap; optionally open at the top.
+
+All lengths in millimetres.
+"""
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+
+
+def sweep(centre: np.ndarray, radius, segments: int = 48, cap_top: bool = True,
+          scale_xy=None) -> trimesh.Trimesh:
+    """Sweep a circle of ``radius`` (scalar or per-ring array) along ``centre`` (m, 3).
+
+    The first ring lies in z = 0 (the centreline must start vertical), cross-sections are
+    perpendicular to the tangent, frames by parallel transport.
+    """
+    c = np.asarray(centre, float)
+    m = len(c)
+    r = np.broadcast_to(np.asarray(radius, float), (m,))
+    tan = np.gradient(c, axis=0)
+    tan /= np.linalg.norm(tan, axis=1, keepdims=True)
+    ref = np.array([1.0, 0.0, 0.0])
+    u = np.cross(tan[0], np.cross(ref, tan[0]))
+    u = ref - (ref @ tan[0]) * tan[0]
+    u /= np.linalg.norm(u)
+    us = [u]
+    for i in range(1, m):
+        v = us[-1] - (us[-1] @ tan[i]) * tan[i]
+        us.append(v / np.linalg.norm(v))
+    us = np.array(us)
+    vs = np.cross(tan, us)
+    ang = np.linspace(0, 2 * np.pi, segments, endpoint=False)
+    sx = np.ones(m) if scale_xy is None else np.asarray(scale_xy, float)
+    ring = (c[:, None, :] + r[:, None, None] * (np.cos(ang)[None, :, None] * us[:, None, :] * sx[:, None, None]
+                                                 + np.sin(ang)[None, :, None] * vs[:, None, :]))
+    verts = ring.reshape(-1, 3)
+    faces = []
+    for i in range(m - 1):
+        a = i * segments + np.arange(segments)
+        b = i * segments + (np.arange(segments) + 1) % segments
+        faces.append(np.stack([a, b, b + segments], 1))
+        faces.append(np.stack([a, b + segments, a + segments], 1))
+    faces = [np.vstack(faces)]
+    bottom = len(verts)
+    verts = np.vstack([verts, c[0], c[-1]])
+    k = np.arange(segments)
+    faces.append(np.stack([np.full(segments, bottom), (k + 1) % segments, k], 1))
+    if cap_top:
+        top0 = (m - 1) * segments
+        faces.append(np.stack([np.full(segments, bottom + 1), top0 + k, top0 + (k + 1) % segments], 1))
+    mesh = trimesh.Trimesh(verts, np.vstack(faces), process=True)
+    if mesh.volume < 0:
+        mesh.invert()
+    return mesh
+
+
+def bent_centreline(straight: float = 20.0, bend_radius: float = 30.0, lean_deg: float = 60.0,
+                    tail: float = 15.0, step: float = 0.5) -> np.ndarray:
+    """Vertical for ``straight`` mm, then an arc turning to ``lean_deg`` from vertical, then straight."""
+    z1 = np.arange(0.0, straight, step)
+    pts = [np.column_stack([np.zeros_like(z1), np.zeros_like(z1), z1])]
+    lean = np.radians(lean_deg)
+    th = np.arange(0.0, lean, step / bend_radius)
+    pts.append(np.column_stack([bend_radius * (1 - np.cos(th)), np.zeros_like(th), straight + bend_radius * np.sin(th)]))
+    e = np.array([bend_radius * (1 - np.cos(lean)), 0.0, straight + bend_radius * np.sin(lean)])
+    d = np.array([np.sin(lean), 0.0, np.cos(lean)])
+    s = np.arange(0.0, tail + 1e-9, step)
+    pts.append(e + s[:, None] * d)
+    return np.vstack(pts)
+
+
+def straight_centreline(height: float, step: float = 0.5, tilt_deg: float = 0.0) -> np.ndarray:
+    z = np.arange(0.0, height + 1e-9, step)
+    t = np.radians(tilt_deg)
+    return np.column_stack([z * np.tan(t), np.zeros_like(z), z])
+
+
+def bent_column(radius: float = 6.0, lean_deg: float = 50.0, segments: int = 40, **kw) -> trimesh.Trimesh:
+    return sweep(bent_centreline(lean_deg=lean_deg, **kw), radius, segments)
+
+
+def tapered_column(height: float = 25.0, r0: float = 8.0, r1: float = 4.0, segments: int = 48) -> trimesh.Trimesh:
+    c = straight_centreline(height)
+    return sweep(c, np.linspace(r0, r1, len(c)), segments)
+
+
+def leaning_from_base(height: float = 20.0, tilt_deg: float = 60.0, radius: float = 5.0) -> trimesh.Trimesh:
+    """A straight prism leaning ``tilt_deg`` from a horizontal base: overhangs at layer one."""
+    z = np.arange(0.0, height + 1e-9, 0.5)
+    t = np.radians(tilt_deg)
+    ang = np.linspace(0, 2 * np.pi, 40, endpoint=False)
+    base = np.column_stack([radius * np.cos(ang), radius * np.sin(ang), np.zeros_like(ang)])
+    rings = np.array([base + np.array([zz * np.tan(t), 0, zz]) for zz in z])
+    verts = rings.reshape(-1, 3)
+    n = len(ang)
+    faces = []
+    for i in range(len(z) - 1):
+        a = i * n + np.arange(n)
+        b = i * n + (np.arange(n) + 1) % n
+        faces += [np.stack([a, b, b + n], 1), np.stack([a, b + n, a + n], 1)]
+    c0, c1 = len(verts), len(verts) + 1
+    verts = np.vstack([verts, rings[0].mean(0), rings[-1].mean(0)])
+    k = np.arange(n)
+    top0 = (len(z) - 1) * n
+    faces += [np.stack([np.full(n, c0), (k + 1) % n, k], 1), np.stack([np.full(n, c1), top0 + k, top0 + (k + 1) % n], 1)]
+    m = trimesh.Trimesh(verts, np.vstack(faces), process=True)
+    if m.volume < 0:
+        m.invert()
+    return m
