@@ -64,7 +64,10 @@ class SupportCone:
                  "jac": lambda x: rel - rhs * np.outer(np.ones(len(rel)), x / np.linalg.norm(x))},
                 {"type": "eq", "fun": lambda x: np.array([x @ x - 1.0]), "jac": lambda x: 2 * x[None, :]}]
         best = None
-        starts = [t, unit(t + unit(rel.mean(axis=0)))] if np.linalg.norm(rel.mean(axis=0)) > 1e-9 else [t]
+        starts = [t]
+        mean = rel.mean(axis=0)
+        if np.linalg.norm(mean) > 1e-9 and np.linalg.norm(t + mean / np.linalg.norm(mean)) > 1e-6:
+            starts.append(unit(t + mean / np.linalg.norm(mean)))
         for x0 in starts:
             res = minimize(lambda x: -(x @ t), x0, jac=lambda x: -t, constraints=cons, method="SLSQP",
                            options={"maxiter": 200, "ftol": 1e-12})

@@ -102,11 +102,34 @@ def extract_skeleton(part: Part, samples: int = 2000, seed: int = 0) -> Skeleton
             f"the skeleton has {branches} branches ({leaves} ends, {junctions} junction(s)); only single-branch "
             "parts are supported for now (the paper's stated limitation)", branches=int(branches),
             ends=int(leaves), junctions=int(junctions))
-    path = _longest_path(tree, nodes)
-    poly = nodes[path] / scale + centre
+    try:
+        path = _longest_path(tree, nodes)
+        poly = nodes[path] / scale + centre
+    except SkeletonError:
+        poly = None
+    height = float(part.bounds[1, 2] - part.bounds[0, 2])
+    if poly is None or np.linalg.norm(poly[-1] - poly[0]) < 0.2 * height:
+        # a squat part contracts to a point: its skeleton is the principal axis through it
+        poly = _principal_axis(part)
+        info["fallback"] = "the contraction collapsed (squat part): principal axis used"
     if poly[0, 2] > poly[-1, 2]:
         poly = poly[::-1]
     return _finish(part, poly, radius_mm=0.02 * np.linalg.norm(hi - lo), info=info)
+
+
+def _principal_axis(part: Part) -> np.ndarray:
+    """A straight polyline along the part's most vertical principal axis, through its centroid."""
+    v = part.vertices
+    c = v.mean(axis=0)
+    _, _, vt = np.linalg.svd(v - c, full_matrices=False)
+    axis = vt[np.argmax(np.abs(vt[:, 2]))]
+    if axis[2] < 0:
+        axis = -axis
+    if axis[2] < 0.3:
+        axis = np.array([0.0, 0.0, 1.0])
+    proj = (v - c) @ axis
+    s = np.linspace(proj.min(), proj.max(), 20)
+    return c + s[:, None] * axis
 
 
 # --- contraction ------------------------------------------------------------------------

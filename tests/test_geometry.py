@@ -1,0 +1,90 @@
+"""Slicer, volumes and the support-free cone against independent references."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+import trimesh
+
+from planner.cone import SupportCone
+from planner.intake import intake_bytes
+from planner.section import section_polygons, section_segments, section_area_moments
+from planner.volume import volume_below
+from tests import plan_checks
+
+
+def _part(mesh):
+    return intake_bytes(mesh.export(file_type="stl"), "m.stl").part
+
+
+def _tube():
+    outer = trimesh.creation.cylinder(radius=10, height=20, sections=64)
+    inner = trimesh.creation.cylinder(radius=5, height=30, sections=64)
+    return outer.difference(inner)
+
+
+def test_section_of_a_tube_has_an_outer_ccw_and_a_hole_cw():
+    tube = _tube()
+    from planner.part import Part
+    part = Part(tube.vertices.astype(float), tube.faces.astype(np.int64), np.zeros(len(tube.faces), bool))
+    n = np.array([0.2, -0.1, 1.0])
+    n /= np.linalg.norm(n)
+    o = np.array([0.0, 0.0, 1.0])
+    polys, loops = section_polygons(part, o, n)
+    assert len(polys) == 1 and len(polys[0].holes) == 1
+    sp = polys[0].to_shapely()
+    assert shapely.is_ccw(sp.exterior) and not shapely.is_ccw(sp.interiors[0])
+    ref = tube.section(plane_origin=o, plane_normal=n).to_2D()[0].area
+    assert sp.area == pytest.approx(ref, rel=1e-9)
+    area, _ = section_area_moments(section_segments(part, o, n), o, n)
+    assert area == pytest.approx(ref, rel=1e-9)
+    # the 3-D loops lie on the plane
+    for lp in loops:
+        assert np.abs((lp - o) @ n).max() < 1e-9
+
+
+def test_section_through_vertices_is_well_formed():
+    box = trimesh.creation.box((10, 10, 10))
+    part = _part(box)
+    polys, loops = section_polygons(part, [0, 0, 5.0], [0, 0, 1])      # exactly through the top face
+    assert len(polys) <= 1
+    polys, loops = section_polygons(part, [0, 0, 2.0], [0, 0, 1])
+    assert len(polys) == 1 and polys[0].area() == pytest.approx(100.0)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_volume_below_matches_manifold3d(seed):
+    rng = np.random.default_rng(seed)
+    from tests.meshgen import bent_column
+    mesh = bent_column(radius=5.0, lean_deg=40)
+    part = _part(mesh)
+    n = rng.normal(size=3)
+    n[2] = abs(n[2]) + 1.0
+    n /= np.linalg.norm(n)
+    o = part.vertices.mean(axis=0) + rng.normal(size=3)
+    import manifold3d as mf
+    man = mf.Manifold(mf.Mesh(vert_properties=part.vertices.astype(np.float32), tri_verts=part.faces.astype(np.uint32)))
+    ref = man.trim_by_plane(list(-n), float(-(o @ n))).volume()
+    assert volume_below(part, o, n) == pytest.approx(ref, rel=1e-5)
+
+
+def test_cone_membership_and_closest_direction():
+    # one facet whose normal points 80° below the horizontal, towards +x: with alpha = 45° the
+    # build direction must tilt by exactly 80 - 45 = 35° from +Z towards the overhang (+x)
+    m = np.array([math.cos(math.radians(-80)), 0.0, math.sin(math.radians(-80))])
+    cone = SupportCone.from_facets(m[None, :], 45.0)
+    z = np.array([0.0, 0.0, 1.0])
+    assert not cone.contains(z)
+    b = cone.closest(z)
+    assert b is not None and cone.contains(b, tol=1e-9)
+    # the boundary: m·b = -sin 45°, and b is the nearest such direction: angle(z, b) = 80 - 45 = 35°
+    assert m @ b == pytest.approx(-math.sin(math.radians(45)), abs=1e-7)
+    ang = math.degrees(math.acos(b @ z))
+    assert ang == pytest.approx(35.0, abs=1e-4)
+    assert b[0] > 0 and abs(b[1]) < 1e-9
+    # two opposite overhangs that no direction can satisfy
+    m2 = np.array([[0.0, 0.0, -1.0]])
+    empty = SupportCone.from_facets(np.vstack([m2, [[0, 0.999, -0.04]], [[0, -0.999, -0.04]]]), 10.0)
+    assert empty.closest(z) is None or not empty.contains(empty.closest(z))

@@ -1,0 +1,155 @@
+"""Intake: formats, units, orientation, repairs and the typed rejections."""
+from __future__ import annotations
+
+import io
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import trimesh
+
+from planner import errors
+from planner.intake import intake_bytes, intake_file
+from planner.params import PlanParams
+from planner.skeleton import extract_skeleton
+from tests.conftest import shared_mesh
+from tests.meshgen import tapered_column
+
+
+def _stl(mesh: trimesh.Trimesh) -> bytes:
+    return mesh.export(file_type="stl")
+
+
+@pytest.mark.parametrize("fmt", ["stl", "obj", "ply", "off", "3mf"])
+def test_every_format_reads_the_same_part(fmt):
+    m = trimesh.creation.box((10, 20, 30))
+    data = m.export(file_type=fmt)
+    if isinstance(data, str):
+        data = data.encode()
+    it = intake_bytes(data, f"box.{fmt}")
+    assert it.report["volume"] == pytest.approx(6000.0, rel=1e-6)
+    assert it.part.bounds[0, 2] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_ascii_stl():
+    m = trimesh.creation.box((10, 10, 10))
+    data = trimesh.exchange.stl.export_stl_ascii(m).encode()
+    assert intake_bytes(data, "a.stl").report["volume"] == pytest.approx(1000.0)
+
+
+def test_units_scale_and_warn():
+    m = trimesh.creation.box((1, 2, 3))                    # 1 x 2 x 3 "mm": suspicious
+    it = intake_bytes(_stl(m), "small.stl")
+    assert any("units" in w for w in it.warnings)
+    it = intake_bytes(_stl(m), "small.stl", PlanParams(units="cm"))
+    assert it.report["volume"] == pytest.approx(6000.0)
+    assert it.warnings == []
+
+
+def test_default_orientation_puts_the_largest_flat_face_down():
+    m = tapered_column()                                     # base r=8, cap r=4
+    rot = trimesh.transformations.rotation_matrix(np.radians(120), [1, 0, 0])
+    m2 = m.copy()
+    m2.apply_transform(rot)
+    it = intake_bytes(_stl(m2), "c.stl")
+    assert it.part.bounds[1, 2] == pytest.approx(25.0, abs=1e-4)      # standing on its wide base again
+    low = it.part.vertices[it.part.vertices[:, 2] < 1e-6]
+    assert np.ptp(low[:, 0]) == pytest.approx(16.0, abs=0.1)
+    # the transform maps the file's coordinates to the plate frame
+    v = trimesh.transform_points(m2.vertices, it.transform)
+    assert v[:, 2].min() == pytest.approx(0.0, abs=1e-4)
+
+
+def test_explicit_rotation():
+    m = trimesh.creation.box((10, 20, 30))
+    it = intake_bytes(_stl(m), "b.stl", PlanParams(rotation=[90, 0, 0]))
+    assert it.report["extents"] == pytest.approx([10, 30, 20], abs=1e-9)
+    with pytest.raises(errors.PlanError):
+        intake_bytes(_stl(m), "b.stl", PlanParams(rotation=[1, 0, 0, 0, 1, 0, 0, 0, -1]))
+
+
+def test_rejects_empty_and_random_bytes_and_nan_and_flat():
+    with pytest.raises(errors.EmptyMesh):
+        intake_bytes(b"", "empty.stl")
+    rng = np.random.default_rng(1)
+    with pytest.raises(errors.UnreadableMesh) as e:
+        intake_bytes(rng.bytes(5000), "junk.stl")
+    assert "STL" in e.value.message
+    with pytest.raises(errors.UnreadableMesh):
+        intake_bytes(rng.bytes(5000), "junk.obj") if False else intake_bytes(b"PK\x03\x04garbage", "x.3mf")
+    m = trimesh.creation.box((10, 10, 10))
+    v = m.vertices.copy()
+    v[3] = np.nan
+    bad = trimesh.Trimesh(v, m.faces, process=False)
+    with pytest.raises(errors.NonFiniteMesh):
+        intake_bytes(bad.export(file_type="obj").encode(), "nan.obj")
+    flat = trimesh.Trimesh([[0, 0, 0], [10, 0, 0], [0, 10, 0], [10, 10, 0]], [[0, 1, 2], [1, 3, 2], [0, 2, 1], [1, 2, 3]],
+                           process=False)
+    with pytest.raises((errors.ZeroVolumeMesh, errors.MeshError)):
+        intake_bytes(_stl(flat), "flat.stl")
+
+
+def test_limits():
+    m = trimesh.creation.box((10, 10, 10))
+    with pytest.raises(errors.TooManyFaces):
+        intake_bytes(_stl(m), "b.stl", PlanParams(max_faces=6))
+    with pytest.raises(errors.TooLarge) as e:
+        intake_bytes(_stl(m), "b.stl", PlanParams(units="m"))
+    assert "build volume" in e.value.message
+
+
+def test_repairs_are_reported():
+    m = trimesh.creation.box((10, 10, 10))
+    f = m.faces.copy()
+    f[0] = f[0][::-1]                                            # one face wound the wrong way
+    f = np.vstack([f, f[1:2]])                                   # and a duplicate face
+    bad = trimesh.Trimesh(m.vertices, f, process=False)
+    it = intake_bytes(bad.export(file_type="obj").encode(), "b.obj")
+    kinds = {r["repair"] for r in it.report["repairs"]}
+    assert "removed_duplicate_faces" in kinds and "fixed_winding" in kinds
+    assert it.report["volume"] == pytest.approx(1000.0)
+
+
+def test_shared_rejections():
+    with pytest.raises(errors.NonZeroGenus) as e:
+        intake_file(str(shared_mesh("public/torus.STL")), PlanParams(units="inch"))
+    assert e.value.details["genus"] == 1 and "genus 1" in e.value.message
+    with pytest.raises(errors.NonZeroGenus):
+        intake_file(str(shared_mesh("public/featuretype.STL")))
+    with pytest.raises(errors.SeveralBodies) as e:
+        intake_file(str(shared_mesh("public/teapot.stl")))
+    assert "4 separate bodies" in e.value.message
+
+
+def test_multi_branch_rejected_with_count():
+    it = intake_file(str(shared_mesh("peer/branches_70_closed_low_res.stl")))
+    with pytest.raises(errors.MultiBranch) as e:
+        extract_skeleton(it.part)
+    assert e.value.details["branches"] > 1
+    assert f"{e.value.details['branches']} branches" in e.value.message
+
+
+@pytest.mark.parametrize("content,name,code", [
+    (b"", "empty.stl", "mesh_empty"),
+    (os.urandom(3000), "random.stl", "mesh_unreadable"),
+    (b"solid x\nfacet normal 0 0 1\nouter loop\nvertex nan 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+     b"endsolid x\n", "nan.stl", None),
+])
+def test_cli_bad_input_has_no_traceback(tmp_path, content, name, code):
+    p = tmp_path / name
+    p.write_bytes(content)
+    r = subprocess.run([sys.executable, "-m", "service.cli", "plan", str(p), "--out", str(tmp_path / "o")],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2, r.stderr
+    assert "Traceback" not in r.stderr
+    assert "error [" in r.stderr
+    if code:
+        assert code in r.stderr
+
+
+def test_cli_bad_parameter(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "service.cli", "plan", "x.stl", "--out", str(tmp_path),
+                        "--param", "layer_thickness_max=0.5"], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "layer_thickness_max" in r.stderr and "Traceback" not in r.stderr

@@ -1,0 +1,78 @@
+"""Sequences on meshes built in code: tapered, tilted and bent columns, an infeasible lean."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from planner import errors
+from planner.intake import intake_bytes
+from planner.params import PlanParams
+from planner.pipeline import plan_file
+from tests import plan_checks
+from tests.meshgen import bent_centreline, leaning_from_base, straight_centreline, sweep, tapered_column
+
+
+def _plan(tmp_path, mesh, **params):
+    p = tmp_path / "m.stl"
+    mesh.export(p)
+    out = tmp_path / "out"
+    plan_file(p, out, PlanParams(**params))
+    return p, out
+
+
+def _clean(res):
+    kmax = res["doc"]["params"]["layer_thickness_max"]
+    assert res["thickness"] == [] and res["overhang"] == [] and res["crossing"] == [] and res["t_order"] == []
+    assert res["above_last"] <= 0.5 * kmax
+    assert abs(res["volume_sum"] - res["mesh"].volume) <= 0.005 * res["mesh"].volume
+
+
+def test_tapered_column_is_planar(tmp_path):
+    p, out = _plan(tmp_path, tapered_column(height=12.0))
+    res = plan_checks.check(p, out / "layers.json")
+    _clean(res)
+    assert max(res["tilts"]) < 0.5
+
+
+def test_tilted_column_within_alpha_needs_no_tilt(tmp_path):
+    mesh = sweep(straight_centreline(12.0, tilt_deg=0.0), 5.0, 40)
+    # shear it by 30°: walls lean 30°, inside the 45° limit
+    v = mesh.vertices.copy()
+    v[:, 0] += np.tan(np.radians(30)) * v[:, 2]
+    mesh.vertices = v
+    p, out = _plan(tmp_path, mesh)
+    res = plan_checks.check(p, out / "layers.json")
+    _clean(res)
+    assert max(res["tilts"]) < 0.5
+
+
+@pytest.mark.slow
+def test_bent_column_tilts_with_margin(tmp_path):
+    mesh = sweep(bent_centreline(straight=8, bend_radius=40, lean_deg=55, tail=6), 5.0, 40)
+    p, out = _plan(tmp_path, mesh, overhang_margin=2.0)
+    res = plan_checks.check(p, out / "layers.json")
+    _clean(res)
+    assert max(res["tilts"]) >= 55 - 45 + 2 - 0.5
+    # the margin is honoured: every deposited facet keeps 2° clear of alpha
+    assert res["worst_dot"] >= -math.sin(math.radians(43)) - 1e-6
+
+
+def test_column_leaning_from_its_base_is_rejected_with_reason(tmp_path):
+    p = tmp_path / "lean.stl"
+    leaning_from_base(height=8.0, tilt_deg=60).export(p)
+    with pytest.raises(errors.InfeasibleSequence) as e:
+        plan_file(p, tmp_path / "o", PlanParams())
+    assert e.value.details["layer"] <= 1
+    assert "tilt" in e.value.message and "per layer" in e.value.message
+
+
+def test_parameters_change_the_plan(tmp_path):
+    mesh = tapered_column(height=6.0)
+    p = tmp_path / "c.stl"
+    mesh.export(p)
+    a = plan_file(p, tmp_path / "a", PlanParams())
+    b = plan_file(p, tmp_path / "b", PlanParams(nozzle_diameter=0.6))
+    assert len(b.layers) < len(a.layers)
+    assert max(L.k_max for L in b.layers) <= 0.54 + 1e-9
