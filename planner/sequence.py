@@ -219,6 +219,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
 
         accepted = None
         x_last = None
+        flagged: list[np.ndarray] = []
         for it in range(12):
             A, b = cuts.matrices()
             if final:
@@ -244,6 +245,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                     f"[{kmin:g}, {kmax:g}] mm", layer=i, k_min=float(k.min()), k_max=float(k.max()))
             add_band(d["pts"][d["bad_lo"]], d["pts"][d["bad_hi"]], d["s_fac"])
             if len(d["bad_f"]):
+                flagged.append(d["bad_f"])
                 add_cone(part.face_normals[d["bad_f"]], d["s_fac"])
             if d["above0"].any():
                 add_band(seg0.edge_points[d["above0"]], np.zeros((0, 3)), d["s_fac"])
@@ -254,8 +256,9 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                                      cone_normals, alpha_eff, tan_step)
             lp_solves += 1
         if accepted is None:
-            raise _infeasible(i, part, p0, n0, cone_normals, alpha_eff, kmin, kmax, lo_pts, hi_pts,
-                              final, h_top)
+            extra = np.unique(np.concatenate(flagged)) if flagged else np.zeros(0, np.int64)
+            raise _infeasible(i, part, p0, n0, np.concatenate([nb, extra]), alpha_eff, kmin, kmax, lo_pts,
+                              hi_pts)
         q, n, d, iters = accepted
         segP, sP, k, dots = d["segP"], d["sP"], d["k"], d["dots"]
         t = skeleton.first_crossing(q, n, t0)
@@ -338,19 +341,31 @@ def _final_plane(part, h, p0, n0, u, v, o, oh, A, b, bounds):
     return np.zeros(3)
 
 
-def _infeasible(i, part, p0, n0, cone_normals, alpha_eff, kmin, kmax, lo_pts, hi_pts, final, h_top):
-    cone = SupportCone.from_facets(cone_normals, alpha_eff)
-    need = cone.closest(n0)
+def _infeasible(i, part, p0, n0, facets, alpha_eff, kmin, kmax, lo_pts, hi_pts):
+    """The reason no next slicer exists, in words and numbers (``facets``: indices that constrain n)."""
+    facets = np.unique(np.asarray(facets, np.int64))
+    normals = part.face_normals[facets]
+    cone = SupportCone.from_facets(normals, alpha_eff)
     pts = np.vstack([lo_pts, hi_pts]) if len(lo_pts) or len(hi_pts) else np.zeros((0, 3))
     span = float(np.ptp(pts - p0, axis=0).max()) if len(pts) else 0.0
     allow = math.degrees(math.atan2(kmax - kmin, max(span, 1e-9)))
+    where = ""
+    facts: dict = {"layer": i, "tilt_allowed_deg": allow}
+    if len(facets):
+        d = normals @ n0
+        j = int(np.argmin(d))
+        over = math.degrees(math.asin(float(np.clip(-d[j], -1, 1))))
+        c = part.centroids[facets[j]]
+        where = f" (worst: a facet at ({c[0]:.2f}, {c[1]:.2f}, {c[2]:.2f}) mm facing {over:.1f}° below the layer plane)"
+        facts.update(facet_centroid=c.round(4).tolist(), worst_facet_overhang_deg=over)
+    need = cone.closest(n0)
     if need is None:
         return InfeasibleSequence(
-            f"layer {i}: no build direction makes the facets above the previous layer support-free "
-            f"(α = {alpha_eff:g}°): the part has a downward-facing feature there", layer=i, reason="cone_empty")
+            f"layer {i}: no build direction makes the facets the next layer deposits support-free "
+            f"(α = {alpha_eff:g}°){where}: the part has a downward-facing feature there", reason="cone_empty", **facts)
     tilt = math.degrees(math.acos(np.clip(need @ n0, -1, 1)))
+    facts.update(reason="tilt_exceeds_band", tilt_needed_deg=tilt)
     return InfeasibleSequence(
-        f"layer {i}: no feasible next slicer: the support-free cone needs the build direction to tilt by at "
-        f"least {tilt:.2f}° from the previous one, but the thickness band [{kmin:g}, {kmax:g}] mm over a "
-        f"{span:.1f} mm section allows only about {allow:.2f}° per layer", layer=i, reason="tilt_exceeds_band",
-        tilt_needed_deg=tilt, tilt_allowed_deg=allow)
+        f"layer {i}: no feasible next slicer: the facets the next layer deposits{where} need the build direction to "
+        f"tilt by at least {tilt:.2f}° from the previous one, but the thickness band [{kmin:g}, {kmax:g}] mm over "
+        f"a {span:.1f} mm section allows only about {allow:.2f}° per layer", **facts)

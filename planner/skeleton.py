@@ -76,7 +76,17 @@ class Skeleton:
         return float(ts[i] + w * (ts[i + 1] - ts[i]))
 
 
+#: parts lower than this fraction of their narrower horizontal extent are "squat"
+SQUAT_RATIO = 0.5
+
+
 def extract_skeleton(part: Part, samples: int = 2000, seed: int = 0) -> Skeleton:
+    ext = np.ptp(part.vertices, axis=0)
+    if ext[2] < SQUAT_RATIO * min(ext[0], ext[1]):
+        # a slab or disc has no curve skeleton (the contraction yields a sheet): use the vertical axis
+        info = {"fallback": f"squat part (height {ext[2]:.1f} mm < {SQUAT_RATIO:g} × width): vertical principal "
+                            "axis used, no branch analysis"}
+        return _finish(part, _principal_axis(part), radius_mm=0.02 * float(np.linalg.norm(ext)), info=info)
     mesh = part.to_trimesh(real_only=False)
     pts, _ = trimesh.sample.sample_surface_even(mesh, samples, seed=seed)
     if len(pts) < 0.5 * samples:
