@@ -61,18 +61,24 @@ class Part:
         return float(self.face_det.sum() / 6.0)
 
     @cached_property
+    def _edge_index(self) -> tuple[np.ndarray, np.ndarray]:
+        e = self.faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)
+        lo, hi = np.minimum(e[:, 0], e[:, 1]), np.maximum(e[:, 0], e[:, 1])
+        key = lo.astype(np.int64) * (len(self.vertices) + 1) + hi
+        ukey, inv = np.unique(key, return_inverse=True)
+        n1 = len(self.vertices) + 1
+        edges = np.stack([ukey // n1, ukey % n1], axis=1)
+        return edges, inv.reshape(-1, 3)
+
+    @property
     def edges(self) -> np.ndarray:
         """(e, 2) int: unique undirected edges, sorted pairs."""
-        e = np.sort(self.faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
-        return np.unique(e, axis=0)
+        return self._edge_index[0]
 
-    @cached_property
+    @property
     def face_edges(self) -> np.ndarray:
         """(m, 3) int: index into :attr:`edges` of the edges (v0v1, v1v2, v2v0) of each face."""
-        e = np.sort(self.faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
-        key = e[:, 0] * (len(self.vertices) + 1) + e[:, 1]
-        ukey = self.edges[:, 0] * (len(self.vertices) + 1) + self.edges[:, 1]
-        return np.searchsorted(ukey, key).reshape(-1, 3)
+        return self._edge_index[1]
 
     @cached_property
     def edge_lengths(self) -> np.ndarray:

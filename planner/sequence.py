@@ -108,7 +108,6 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     tan_step = math.tan(math.radians(p.max_step_tilt))
     cos_tilt = math.cos(math.radians(p.max_tilt))
     eps_k = max(tol.thickness, 0.2 * p.search_tolerance)
-    real_mask = ~part.virtual & ~plate_faces(part)
     edge_len = float(np.median(part.edge_lengths))
     z = np.array([0.0, 0.0, 1.0])
     total_height = float(part.bounds[1, 2])
@@ -126,16 +125,22 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         if i >= p.max_layers:
             raise InfeasibleSequence(f"the plan exceeds max_layers = {p.max_layers} at layer {i}", layer=i)
         u, v = plane_frame(n0)
-        h = (part.vertices - p0) @ n0                      # heights above P0 along n0
+        h_all = (part.vertices - p0) @ n0                  # heights above P0 along n0
+        h_top = float(h_all.max())
+        top_v = part.vertices[int(np.argmax(h_all))]
+        final = h_top <= kmax - eps_k
+        # work on the band of faces the next plane can reach; the rest lies wholly below or above
+        bp, below_sums = _band(part, h_all, p0, n0, math.inf if final else kmax, math.sqrt(2) * tan_step,
+                               2 * edge_len + kmax)
+        h = h_all[bp.meta["vid"]]
+        real_b = ~bp.virtual & ~plate_faces(part)[bp.meta["fid"]]
         # the section S0 (the plate section is taken just above z = 0)
         lift = tol.plate if i == 0 else 0.0
-        seg0 = section_segments(part, p0 + lift * n0, n0, s=h - lift)
+        seg0 = section_segments(bp, p0 + lift * n0, n0, s=h - lift)
         if len(seg0) == 0:
             raise InfeasibleSequence(f"layer {i}: the previous plane no longer cuts the part", layer=i)
         area0, mom0 = section_area_moments(seg0, p0, n0)
         o = p0 + (mom0[0] / area0) * u + (mom0[1] / area0) * v if area0 > 0 else seg0.a.mean(axis=0)
-        h_top = float(h.max())
-        top_v = part.vertices[int(np.argmax(h))]
 
         def xy(pts):
             d = pts - o
@@ -144,16 +149,15 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         cuts = _Cuts()
         # thickness band: the contours at heights k_min and k_max
         s_est = 1.0
-        seg_lo = section_segments(part, p0 + (kmin + eps_k) * n0, n0, s=h - (kmin + eps_k))
-        seg_hi = section_segments(part, p0 + (kmax - eps_k) * n0, n0, s=h - (kmax - eps_k))
+        seg_lo = section_segments(bp, p0 + (kmin + eps_k) * n0, n0, s=h - (kmin + eps_k))
+        seg_hi = section_segments(bp, p0 + (kmax - eps_k) * n0, n0, s=h - (kmax - eps_k))
         lo_pts, hi_pts = seg_lo.edge_points, seg_hi.edge_points
         oh = float((o - p0) @ n0)
-        final = len(hi_pts) == 0
 
         # the cone of N(S0)
-        nb = neighbourhood(part, p0, n0, p.geodesic_radius, s=h)
-        nb = nb[real_mask[nb]]
-        cone_normals = part.face_normals[nb]
+        nb = neighbourhood(bp, p0, n0, p.geodesic_radius, s=h)
+        nb = nb[real_b[nb]]
+        cone_normals = bp.face_normals[nb]
 
         def add_cone(ms: np.ndarray, s_factor: float) -> None:
             mu, mv, mn = ms @ u, ms @ v, ms @ n0
@@ -187,15 +191,15 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             q = p0 + ((o - p0) - ((o - p0) @ n0) * n0) + (oh + c) * n0
             if final:
                 # through the highest remaining point along n, tol.top below it
-                top = float(((part.vertices - q) @ n).max())
+                top = float(((bp.vertices - q) @ n).max())
                 q = q + (top - tol.top) * n
             return q, n
 
         def exact(q, n):
             """Exact check of the plane (q, n): returns (ok, data)."""
             s_fac = 1.0 / float(n @ n0)
-            sP = (part.vertices - q) @ n
-            segP = section_segments(part, q, n, s=sP)
+            sP = (bp.vertices - q) @ n
+            segP = section_segments(bp, q, n, s=sP)
             if len(segP) == 0:
                 return False, None
             pts = segP.edge_points
@@ -203,13 +207,13 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             bad_hi = k > kmax - 0.5 * eps_k
             bad_lo = k < kmin + 0.5 * eps_k
             # facets deposited by this layer: between the planes and near its section
-            cent = part.centroids
-            between = (((cent - p0) @ n0) >= -1e-3) & (((cent - q) @ n) <= 1e-3) & real_mask
+            cent = bp.centroids
+            between = (((cent - p0) @ n0) >= -1e-3) & (((cent - q) @ n) <= 1e-3) & real_b
             idx = np.flatnonzero(between)
             if len(idx):
                 d_near = cKDTree(pts).query(cent[idx], distance_upper_bound=kmax + 3 * edge_len)[0]
                 idx = idx[np.isfinite(d_near)]
-            dots = part.face_normals[idx] @ n
+            dots = bp.face_normals[idx] @ n
             bad_f = dots < -sin_eff + 0.5 * tol.cone
             # the previous section must lie below P (planes do not cross in the part)
             above0 = ((seg0.edge_points - q) @ n) >= 0 if i > 0 else np.zeros(len(seg0.edge_points), bool)
@@ -246,7 +250,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             add_band(d["pts"][d["bad_lo"]], d["pts"][d["bad_hi"]], d["s_fac"])
             if len(d["bad_f"]):
                 flagged.append(d["bad_f"])
-                add_cone(part.face_normals[d["bad_f"]], d["s_fac"])
+                add_cone(bp.face_normals[d["bad_f"]], d["s_fac"])
             if d["above0"].any():
                 add_band(seg0.edge_points[d["above0"]], np.zeros((0, 3)), d["s_fac"])
         if accepted is None and not final:
@@ -257,7 +261,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             lp_solves += 1
         if accepted is None:
             extra = np.unique(np.concatenate(flagged)) if flagged else np.zeros(0, np.int64)
-            raise _infeasible(i, part, p0, n0, np.concatenate([nb, extra]), alpha_eff, kmin, kmax, lo_pts,
+            raise _infeasible(i, bp, p0, n0, np.concatenate([nb, extra]), alpha_eff, kmin, kmax, lo_pts,
                               hi_pts)
         q, n, d, iters = accepted
         segP, sP, k, dots = d["segP"], d["sP"], d["k"], d["dots"]
@@ -268,8 +272,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         else:
             origin = skeleton(t)[0]
             origin = origin - ((origin - q) @ n) * n
-        V = volume_below(part, origin, n)
-        polys, _ = section_polygons(part, origin, n)
+        V = (below_sums[0] - origin @ below_sums[1]) / 6.0 + volume_below(bp, origin, n)
+        polys, _ = section_polygons(bp, origin, n)
         worst = float(np.degrees(np.arcsin(np.clip(-dots.min(), -1, 1))) - p.overhang_angle) if len(dots) else -90.0
         layer = Layer(index=i, t=float(t), origin=origin, normal=n, k_min=float(k.min()), k_max=float(k.max()),
                       volume=float(V - V0), polygons=polys, cone_ok=bool(len(dots) == 0 or dots.min() >= -sin_alpha),
@@ -280,12 +284,36 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             progress(frac, f"layer {i}: t={t:.4f} tilt={math.degrees(math.acos(np.clip(n[2], -1, 1))):.2f}° "
                            f"k=[{k.min():.3f}, {k.max():.3f}]")
         p0, n0, t0, V0 = origin, n, float(t), V
-        if final or float(sP.max()) <= tol.top + 1e-9:
+        if final or float(((part.vertices - q) @ n).max()) <= tol.top + 1e-9:
             break
     # normalise t so the last layer sits at t = 1 when the tip extension was used
     stats = {"layers": len(layers), "lp_solves": lp_solves, "seconds": time.perf_counter() - t_start,
              "t_last": layers[-1].t if layers else 0.0}
     return SequenceResult(layers=layers, stats=stats)
+
+
+def _band(part: Part, h: np.ndarray, p0: np.ndarray, n0: np.ndarray, upper: float, slope: float,
+          margin: float):
+    """The faces a plane near P0 can touch: a sub-part, and (det, cross) sums of the faces wholly below.
+
+    A vertex at in-plane distance R from p0 is certainly below every candidate plane (and P0)
+    when h < -(slope·R + margin), and certainly above when h > upper + slope·R + margin
+    (candidate planes deviate from P0 by at most slope·R, see the trust region).
+    """
+    R = np.linalg.norm((part.vertices - p0) - h[:, None] * n0[None, :], axis=1)
+    widen = slope * R + margin
+    below_v = h < -widen
+    above_v = h > upper + widen
+    fb = below_v[part.faces].all(axis=1)
+    fa = above_v[part.faces].all(axis=1)
+    keep = ~(fb | fa)
+    fid = np.flatnonzero(keep)
+    vid, inv = np.unique(part.faces[fid], return_inverse=True)
+    sub = Part(vertices=part.vertices[vid], faces=inv.reshape(-1, 3), virtual=part.virtual[fid])
+    sub.meta["vid"] = vid
+    sub.meta["fid"] = fid
+    sums = (float(part.face_det[fb].sum()), part.face_cross_sum[fb].sum(axis=0))
+    return sub, sums
 
 
 def _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, step, cone_normals, alpha_eff, tan_step):
