@@ -36,7 +36,7 @@ from typing import Callable, Optional
 
 import numpy as np
 from scipy.optimize import linprog
-from scipy.spatial import cKDTree
+from scipy.spatial import ConvexHull, cKDTree
 
 from .cone import SupportCone
 from .constants import tol
@@ -165,6 +165,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             cuts.add(A, mn + (sin_eff - tol.cone) * s_factor)
 
         def add_band(pts_lo, pts_hi, s_factor):
+            # a linear function's extremes over a point set sit on its convex hull: keep hull points only
+            pts_lo, pts_hi = _hull_points(pts_lo, xy), _hull_points(pts_hi, xy)
             if len(pts_hi):
                 x, y = xy(pts_hi)
                 cuts.add(np.column_stack([np.ones_like(x), x, y]), np.full(len(x), kmax / s_factor - eps_k - oh))
@@ -312,8 +314,20 @@ def _band(part: Part, h: np.ndarray, p0: np.ndarray, n0: np.ndarray, upper: floa
     sub = Part(vertices=part.vertices[vid], faces=inv.reshape(-1, 3), virtual=part.virtual[fid])
     sub.meta["vid"] = vid
     sub.meta["fid"] = fid
-    sums = (float(part.face_det[fb].sum()), part.face_cross_sum[fb].sum(axis=0))
+    sums = (float(part.face_det.sum(where=fb)), part.face_cross_sum.sum(axis=0, where=fb[:, None]))
     return sub, sums
+
+
+def _hull_points(pts: np.ndarray, xy) -> np.ndarray:
+    """The points of ``pts`` (n, 3) on the convex hull of their in-plane coordinates."""
+    if len(pts) <= 8:
+        return pts
+    x, y = xy(pts)
+    try:
+        hull = ConvexHull(np.column_stack([x, y]))
+    except Exception:          # collinear or degenerate: keep all
+        return pts
+    return pts[hull.vertices]
 
 
 def _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, step, cone_normals, alpha_eff, tan_step):

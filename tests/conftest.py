@@ -17,6 +17,8 @@ CHECKER = SHARED / "tools" / "check_plan.py"
 def shared_mesh(name: str) -> Path:
     p = MESHES / name
     if not p.exists():
+        if os.environ.get("CI"):
+            pytest.fail(f"shared mesh {p} is missing in CI (the shared/ folder must sit beside the checkout)")
         pytest.skip(f"shared mesh {p} is not present (set HOLLOWPRINT_SHARED)")
     return p
 

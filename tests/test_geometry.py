@@ -20,9 +20,11 @@ def _part(mesh):
 
 
 def _tube():
-    outer = trimesh.creation.cylinder(radius=10, height=20, sections=64)
-    inner = trimesh.creation.cylinder(radius=5, height=30, sections=64)
-    return outer.difference(inner)
+    import manifold3d as mf
+    outer = mf.Manifold.cylinder(20.0, 10.0, 10.0, 64, True)
+    inner = mf.Manifold.cylinder(30.0, 5.0, 5.0, 64, True)
+    m = (outer - inner).to_mesh()
+    return trimesh.Trimesh(np.asarray(m.vert_properties)[:, :3], np.asarray(m.tri_verts), process=True)
 
 
 def test_section_of_a_tube_has_an_outer_ccw_and_a_hole_cw():
