@@ -53,9 +53,11 @@ def neighbourhood(part: Part, origin, normal, threshold: float, s: np.ndarray | 
     sources = np.unique(part.faces[cut])
     dist = dijkstra(edge_graph(part), directed=False, indices=sources, min_only=True, limit=threshold)
     # a facet's distance is taken at its centroid: min over corners of (corner distance + |centroid - corner|)
-    corner = part.triangles - part.centroids[:, None, :]
-    d_f = (dist[part.faces] + np.linalg.norm(corner, axis=2)).min(axis=1)
-    near_f = d_f <= threshold
+    reached = np.isfinite(dist)[part.faces].any(axis=1)
+    ri = np.flatnonzero(reached)
+    corner = part.triangles[ri] - part.centroids[ri, None, :]
+    near_f = np.zeros(len(part.faces), bool)
+    near_f[ri] = (dist[part.faces[ri]] + np.linalg.norm(corner, axis=2)).min(axis=1) <= threshold
     cent_h = (part.centroids - np.asarray(origin, float)) @ n
     is_cut = np.zeros(len(part.faces), bool)
     is_cut[cut] = True

@@ -42,6 +42,7 @@ from .cone import SupportCone
 from .constants import tol
 from .errors import InfeasibleSequence
 from .frames import plane_frame, unit
+from .grid import FaceGrid
 from .neighbourhood import neighbourhood, plate_faces
 from .params import PlanParams
 from .part import Part
@@ -50,6 +51,9 @@ from .skeleton import Skeleton
 from .volume import volume_below
 
 ProgressFn = Callable[[float, str], None]
+
+#: faces more than this (mm) below P0 or above the band are certainly untouched by the next plane
+BAND_MARGIN = 0.02
 
 
 @dataclass
@@ -111,6 +115,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     edge_len = float(np.median(part.edge_lengths))
     z = np.array([0.0, 0.0, 1.0])
     total_height = float(part.bounds[1, 2])
+    grid = part.meta.get("_grid") or FaceGrid.build(part)
+    part.meta["_grid"] = grid
 
     # P0: the plate
     p0 = np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0])
@@ -130,8 +136,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         top_v = part.vertices[int(np.argmax(h_all))]
         final = h_top <= kmax - eps_k
         # work on the band of faces the next plane can reach; the rest lies wholly below or above
-        bp, below_sums = _band(part, h_all, p0, n0, math.inf if final else kmax, math.sqrt(2) * tan_step,
-                               2 * edge_len + kmax)
+        bp, below_sums = _band(part, grid, p0, n0, math.inf if final else kmax, math.sqrt(2) * tan_step,
+                               BAND_MARGIN)
         h = h_all[bp.meta["vid"]]
         real_b = ~bp.virtual & ~plate_faces(part)[bp.meta["fid"]]
         # the section S0 (the plate section is taken just above z = 0)
@@ -161,8 +167,11 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
 
         def add_cone(ms: np.ndarray, s_factor: float) -> None:
             mu, mv, mn = ms @ u, ms @ v, ms @ n0
-            A = np.column_stack([np.zeros(len(ms)), mu, mv])
-            cuts.add(A, mn + (sin_eff - tol.cone) * s_factor)
+            rhs = mn + (sin_eff - tol.cone) * s_factor
+            # a cap that holds over the whole trust region can never bind: leave it out of the LP
+            live = rhs - (np.abs(mu) + np.abs(mv)) * tan_step <= 0
+            A = np.column_stack([np.zeros(int(live.sum())), mu[live], mv[live]])
+            cuts.add(A, rhs[live])
 
         def add_band(pts_lo, pts_hi, s_factor):
             # a linear function's extremes over a point set sit on its convex hull: keep hull points only
@@ -294,28 +303,34 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     return SequenceResult(layers=layers, stats=stats)
 
 
-def _band(part: Part, h: np.ndarray, p0: np.ndarray, n0: np.ndarray, upper: float, slope: float,
+def _band(part: Part, grid: FaceGrid, p0: np.ndarray, n0: np.ndarray, upper: float, slope: float,
           margin: float):
     """The faces a plane near P0 can touch: a sub-part, and (det, cross) sums of the faces wholly below.
 
     A vertex at in-plane distance R from p0 is certainly below every candidate plane (and P0)
     when h < -(slope·R + margin), and certainly above when h > upper + slope·R + margin
-    (candidate planes deviate from P0 by at most slope·R, see the trust region).
+    (candidate planes deviate from P0 by at most slope·R, see the trust region). Whole grid
+    cells are classified first; only the faces of the cells the band crosses are tested.
     """
-    R = np.linalg.norm((part.vertices - p0) - h[:, None] * n0[None, :], axis=1)
+    below_cells, cand = grid.classify(p0, n0, margin, upper + margin, slope)
+    det = float(grid.det_sum[below_cells].sum())
+    cross = grid.cross_sum[below_cells].sum(axis=0)
+    tri = part.vertices[part.faces[cand]]                       # (k, 3, 3)
+    d = tri - p0
+    h = d @ n0
+    R = np.sqrt(np.maximum(np.einsum("ijk,ijk->ij", d, d) - h * h, 0.0))
     widen = slope * R + margin
-    below_v = h < -widen
-    above_v = h > upper + widen
-    fb = below_v[part.faces].all(axis=1)
-    fa = above_v[part.faces].all(axis=1)
-    keep = ~(fb | fa)
-    fid = np.flatnonzero(keep)
+    fb = (h < -widen).all(axis=1)
+    fa = (h > upper + widen).all(axis=1)
+    if fb.any():
+        det += float(part.face_det[cand[fb]].sum())
+        cross = cross + part.face_cross_sum[cand[fb]].sum(axis=0)
+    fid = cand[~(fb | fa)]
     vid, inv = np.unique(part.faces[fid], return_inverse=True)
     sub = Part(vertices=part.vertices[vid], faces=inv.reshape(-1, 3), virtual=part.virtual[fid])
     sub.meta["vid"] = vid
     sub.meta["fid"] = fid
-    sums = (float(part.face_det.sum(where=fb)), part.face_cross_sum.sum(axis=0, where=fb[:, None]))
-    return sub, sums
+    return sub, (det, cross)
 
 
 def _hull_points(pts: np.ndarray, xy) -> np.ndarray:

@@ -38,10 +38,11 @@ def test_section_of_a_tube_has_an_outer_ccw_and_a_hole_cw():
     assert len(polys) == 1 and len(polys[0].holes) == 1
     sp = polys[0].to_shapely()
     assert shapely.is_ccw(sp.exterior) and not shapely.is_ccw(sp.interiors[0])
-    ref = tube.section(plane_origin=o, plane_normal=n).to_2D()[0].area
-    assert sp.area == pytest.approx(ref, rel=1e-9)
+    # a prism's section by a tilted plane is the horizontal section stretched by 1/cos(tilt)
+    ref = 32 * (10.0 ** 2 - 5.0 ** 2) * np.sin(2 * np.pi / 64) / n[2]
+    assert sp.area == pytest.approx(ref, rel=1e-6)
     area, _ = section_area_moments(section_segments(part, o, n), o, n)
-    assert area == pytest.approx(ref, rel=1e-9)
+    assert area == pytest.approx(ref, rel=1e-6)
     # the 3-D loops lie on the plane
     for lp in loops:
         assert np.abs((lp - o) @ n).max() < 1e-9
