@@ -68,3 +68,21 @@ class FaceGrid:
         lens = ends - starts
         idx = np.repeat(starts - np.concatenate([[0], np.cumsum(lens)[:-1]]), lens) + np.arange(lens.sum())
         return below, self.faces[idx]
+
+    def highest(self, part: Part, p0: np.ndarray, n: np.ndarray) -> tuple[float, np.ndarray]:
+        """The largest height (v - p0)·n over the part's vertices, and that vertex.
+
+        Cells whose upper bound (centre height + reach) cannot beat the best lower bound are
+        skipped, so only the top cells' faces are examined.
+        """
+        hc = (self.centres - p0) @ n
+        ub = hc + self.reach
+        lb = hc - self.reach
+        cand = np.flatnonzero(ub >= lb.max())
+        starts, ends = self.indptr[cand], self.indptr[cand + 1]
+        lens = ends - starts
+        idx = np.repeat(starts - np.concatenate([[0], np.cumsum(lens)[:-1]]), lens) + np.arange(lens.sum())
+        vid = np.unique(part.faces[self.faces[idx]])
+        h = (part.vertices[vid] - p0) @ n
+        j = int(np.argmax(h))
+        return float(h[j]), part.vertices[vid[j]]

@@ -96,8 +96,7 @@ def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") 
                         "message": f"dropped {n_bodies - 1} stray fragment(s) with < 0.1 % of the area"})
 
     # manifoldness and boundary ------------------------------------------------------
-    edges_sorted = np.sort(mesh.edges, axis=1)
-    _, counts = np.unique(edges_sorted, axis=0, return_counts=True)
+    _, counts = np.unique(_edge_keys(mesh.faces, len(mesh.vertices)), return_counts=True)
     if np.any(counts > 2):
         raise errors.NotManifold(f"{int((counts > 2).sum())} edges are shared by more than two faces "
                                  "(non-manifold); the part must be a single manifold surface",
@@ -114,8 +113,7 @@ def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") 
                         "the planner closes them virtually for volumes")
 
     # genus on the closed surface: chi = V - E + F = 2 - 2g
-    ef = np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
-    n_edges = len(np.unique(ef, axis=0))
+    n_edges = len(np.unique(_edge_keys(faces, len(verts))))
     chi = len(verts) - n_edges + len(faces)
     genus = (2 - chi) // 2
     if genus > 0:
@@ -192,7 +190,7 @@ def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") 
 
 def _repair(mesh: trimesh.Trimesh, repairs: list, allowed: bool) -> trimesh.Trimesh:
     n0 = len(mesh.vertices)
-    mesh.merge_vertices(digits_vertex=None)
+    mesh = _weld(mesh)
     merged = n0 - len(mesh.vertices)
     area = mesh.area_faces
     faces = mesh.faces
@@ -228,6 +226,25 @@ def _repair(mesh: trimesh.Trimesh, repairs: list, allowed: bool) -> trimesh.Trim
     return mesh
 
 
+def _edge_keys(f: np.ndarray, nv: int) -> np.ndarray:
+    """(3m,) int64 key of the undirected edge of every half-edge (v0v1, v1v2, v2v0 per face)."""
+    e = f[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2).astype(np.int64)
+    return np.minimum(e[:, 0], e[:, 1]) * (nv + 1) + np.maximum(e[:, 0], e[:, 1])
+
+
+def _weld(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
+    """Merge vertices with identical coordinates (STL stores every corner separately)."""
+    v = np.ascontiguousarray(mesh.vertices, dtype=np.float64)
+    order = np.lexsort((v[:, 2], v[:, 1], v[:, 0]))
+    sv = v[order]
+    new = np.ones(len(v), bool)
+    new[1:] = np.any(sv[1:] != sv[:-1], axis=1)
+    gid = np.cumsum(new) - 1
+    remap = np.empty(len(v), np.int64)
+    remap[order] = gid
+    return trimesh.Trimesh(sv[new], remap[mesh.faces], process=False, validate=False)
+
+
 def _close(v: np.ndarray, f: np.ndarray, small: float, allowed: bool):
     """Cap every boundary loop with a fan around its centroid.
 
@@ -236,9 +253,8 @@ def _close(v: np.ndarray, f: np.ndarray, small: float, allowed: bool):
     """
     directed = f[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)
     nv = len(v)
-    key = directed[:, 0] * nv + directed[:, 1]
-    rkey = directed[:, 1] * nv + directed[:, 0]
-    boundary = directed[~np.isin(key, rkey)]
+    _, inv, cnt = np.unique(_edge_keys(f, nv), return_inverse=True, return_counts=True)
+    boundary = directed[cnt[inv.ravel()] == 1]
     if len(boundary) == 0:
         return v, f, np.zeros(len(f), bool), 0, 0
     g = coo_matrix((np.ones(len(boundary)), (boundary[:, 0], boundary[:, 1])), shape=(nv, nv))
@@ -284,12 +300,11 @@ def _orientation(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, params: Plan
     best = None
     if len(areas):
         # a base must be a supporting plane: nothing of the part below it (hull vertices suffice)
-        try:
-            hull_v = v[ConvexHull(v).vertices]
-        except Exception:
-            hull_v = v
-        off = hull_v @ normals.T - np.einsum("ij,ij->i", anchors, normals)[None, :]
-        support = off.max(axis=0) <= 1e-6 * scale + 1e-9
+        support = np.zeros(len(areas), bool)
+        anchor_off = np.einsum("ij,ij->i", anchors, normals)
+        for lo in range(0, len(areas), 64):              # blocks keep the (n, 64) products small
+            blk = slice(lo, lo + 64)
+            support[blk] = (v @ normals[blk].T).max(axis=0) - anchor_off[blk] <= 1e-6 * scale + 1e-9
         cand = np.flatnonzero(support & (areas > 0))
         if len(cand):
             amax = areas[cand].max()
@@ -316,8 +331,10 @@ def _flat_clusters(mesh: trimesh.Trimesh):
         return np.zeros((0, 3)), np.zeros(0), np.zeros((0, 3))
     scale = max(float(mesh.scale), 1e-12)
     d = np.einsum("ij,ij->i", n, mesh.triangles_center)
-    key = np.column_stack([np.round(n * 1e4), np.round(d / scale * 1e4)])[ok]
-    _, inv = np.unique(key, axis=0, return_inverse=True)
+    q = np.round(n * 1e4).astype(np.int64) + 2 ** 14                 # 15 bits each
+    qd = np.clip(np.round(d / scale * 1e4).astype(np.int64), -2 ** 16, 2 ** 16) + 2 ** 16   # 17 bits
+    key = (((q[:, 0] << 15 | q[:, 1]) << 15 | q[:, 2]) << 17 | qd)[ok]
+    _, inv = np.unique(key, return_inverse=True)
     inv = inv.ravel()
     k = inv.max() + 1
     areas = np.bincount(inv, weights=area[ok], minlength=k)
@@ -325,5 +342,5 @@ def _flat_clusters(mesh: trimesh.Trimesh):
     normals /= np.linalg.norm(normals, axis=1, keepdims=True)
     centres = np.stack([np.bincount(inv, weights=(mesh.triangles_center[ok, j] * area[ok]), minlength=k)
                         for j in range(3)], 1) / areas[:, None]
-    top = np.argsort(areas)[-512:]
+    top = np.argsort(areas)[-128:]
     return normals[top], areas[top], centres[top]

@@ -131,14 +131,12 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         if i >= p.max_layers:
             raise InfeasibleSequence(f"the plan exceeds max_layers = {p.max_layers} at layer {i}", layer=i)
         u, v = plane_frame(n0)
-        h_all = (part.vertices - p0) @ n0                  # heights above P0 along n0
-        h_top = float(h_all.max())
-        top_v = part.vertices[int(np.argmax(h_all))]
+        h_top, top_v = grid.highest(part, p0, n0)          # the part's highest point above P0
         final = h_top <= kmax - eps_k
         # work on the band of faces the next plane can reach; the rest lies wholly below or above
         bp, below_sums = _band(part, grid, p0, n0, math.inf if final else kmax, math.sqrt(2) * tan_step,
                                BAND_MARGIN)
-        h = h_all[bp.meta["vid"]]
+        h = (bp.vertices - p0) @ n0                        # heights above P0 along n0
         real_b = ~bp.virtual & ~plate_faces(part)[bp.meta["fid"]]
         # the section S0 (the plate section is taken just above z = 0)
         lift = tol.plate if i == 0 else 0.0
@@ -295,7 +293,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             progress(frac, f"layer {i}: t={t:.4f} tilt={math.degrees(math.acos(np.clip(n[2], -1, 1))):.2f}° "
                            f"k=[{k.min():.3f}, {k.max():.3f}]")
         p0, n0, t0, V0 = origin, n, float(t), V
-        if final or float(((part.vertices - q) @ n).max()) <= tol.top + 1e-9:
+        if final or grid.highest(part, q, n)[0] <= tol.top + 1e-9:
             break
     # normalise t so the last layer sits at t = 1 when the tip extension was used
     stats = {"layers": len(layers), "lp_solves": lp_solves, "seconds": time.perf_counter() - t_start,
