@@ -125,6 +125,7 @@ def build_report(intake, sk, layers, params, seq_stats, check, timings) -> dict:
             "thickness_max": max(kmaxs) if kmaxs else None,
             "overhang_worst_beyond_alpha_deg": max((L.overhang_worst_deg for L in layers), default=-90.0),
             "lp_solves": seq_stats.get("lp_solves"),
+            "backtracks": seq_stats.get("backtracks", 0),
         },
         "volumes": {"solid": intake.part.volume, "layers_sum": check["volume_sum"],
                     "relative_error": check["volume_rel_error"],

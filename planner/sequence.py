@@ -52,6 +52,11 @@ from .volume import volume_below
 
 ProgressFn = Callable[[float, str], None]
 
+#: how often a plan may step back to tilt earlier before it gives up
+MAX_BACKTRACKS = 60
+#: only shortfalls up to this multiple of the per-layer tilt allowance are anticipated
+BACKTRACK_MAX_RATIO = 8.0
+
 #: faces more than this (mm) below P0 or above the band are certainly untouched by the next plane
 BAND_MARGIN = 0.02
 
@@ -126,6 +131,11 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     layers: list[Layer] = []
     t_start = time.perf_counter()
     lp_solves = 0
+    # anticipation: cone cuts, with a relaxed angle, that earlier layers receive after a later
+    # layer found it could not tilt fast enough (see _backtrack)
+    ahead: dict[int, list[tuple[np.ndarray, float]]] = {}
+    backtracks = 0
+    fails: dict[int, int] = {}
     while True:
         i = len(layers)
         if i >= p.max_layers:
@@ -163,9 +173,9 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         nb = nb[real_b[nb]]
         cone_normals = bp.face_normals[nb]
 
-        def add_cone(ms: np.ndarray, s_factor: float) -> None:
+        def add_cone(ms: np.ndarray, s_factor: float, sin_lim: float = sin_eff) -> None:
             mu, mv, mn = ms @ u, ms @ v, ms @ n0
-            rhs = mn + (sin_eff - tol.cone) * s_factor
+            rhs = mn + (sin_lim - tol.cone) * s_factor
             # a cap that holds over the whole trust region can never bind: leave it out of the LP
             live = rhs - (np.abs(mu) + np.abs(mv)) * tan_step <= 0
             A = np.column_stack([np.zeros(int(live.sum())), mu[live], mv[live]])
@@ -183,6 +193,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
 
         add_band(lo_pts, hi_pts, 1.0)
         add_cone(_dedupe(cone_normals), 1.0)
+        for ms, a_deg in ahead.get(i, []):
+            add_cone(ms, 1.0, math.sin(math.radians(a_deg)))
         # never build downwards / beyond max_tilt: n·z >= cos(max_tilt)
         zu, zv, zn = z @ u, z @ v, z @ n0
         cuts.add(np.array([[0.0, zu, zv]]), np.array([zn - max(cos_tilt, 1e-6)]))
@@ -270,8 +282,27 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             lp_solves += 1
         if accepted is None:
             extra = np.unique(np.concatenate(flagged)) if flagged else np.zeros(0, np.int64)
-            raise _infeasible(i, bp, p0, n0, np.concatenate([nb, extra]), alpha_eff, kmin, kmax, lo_pts,
-                              hi_pts)
+            err = _infeasible(i, bp, p0, n0, np.concatenate([nb, extra]), alpha_eff, kmin, kmax, lo_pts, hi_pts)
+            blocking = [(_dedupe(bp.face_normals[np.concatenate([nb, extra])]), alpha_eff)] + ahead.get(i, [])
+            # a bend that turns faster than the band allows can be anticipated; a ledge cannot
+            if (err.details.get("reason") == "tilt_exceeds_band" and i > 0 and backtracks < MAX_BACKTRACKS
+                    and err.details["tilt_needed_deg"] <= BACKTRACK_MAX_RATIO * err.details["tilt_allowed_deg"]):
+                backtracks += 1
+                fails[i] = fails.get(i, 0) + 1
+                back = _backtrack(ahead, i, blocking, err.details["tilt_needed_deg"],
+                                  err.details["tilt_allowed_deg"], fails[i] - 1)
+                del layers[i - back:]
+                if layers:
+                    last = layers[-1]
+                    p0, n0, t0, V0 = last.origin, last.normal, last.t, last.extras["V_below"]
+                else:
+                    p0, n0, t0, V0 = np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0]), z.copy(), 0.0, 0.0
+                if progress is not None:
+                    progress(min(0.999, float(p0[2]) / max(total_height, 1e-9)),
+                             f"layer {i}: needs {err.details['tilt_needed_deg']:.2f}° of tilt; re-planning from "
+                             f"layer {i - back} to tilt earlier")
+                continue
+            raise err
         q, n, d, iters = accepted
         segP, sP, k, dots = d["segP"], d["sP"], d["k"], d["dots"]
         t = skeleton.first_crossing(q, n, t0)
@@ -286,7 +317,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         worst = float(np.degrees(np.arcsin(np.clip(-dots.min(), -1, 1))) - p.overhang_angle) if len(dots) else -90.0
         layer = Layer(index=i, t=float(t), origin=origin, normal=n, k_min=float(k.min()), k_max=float(k.max()),
                       volume=float(V - V0), polygons=polys, cone_ok=bool(len(dots) == 0 or dots.min() >= -sin_alpha),
-                      overhang_worst_deg=worst, iterations=iters)
+                      overhang_worst_deg=worst, iterations=iters, extras={"V_below": V})
         layers.append(layer)
         if progress is not None:
             frac = min(0.999, float(origin[2]) / max(total_height, 1e-9))
@@ -296,7 +327,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         if final or grid.highest(part, q, n)[0] <= tol.top + 1e-9:
             break
     # normalise t so the last layer sits at t = 1 when the tip extension was used
-    stats = {"layers": len(layers), "lp_solves": lp_solves, "seconds": time.perf_counter() - t_start,
+    stats = {"layers": len(layers), "lp_solves": lp_solves, "backtracks": backtracks,
+             "seconds": time.perf_counter() - t_start,
              "t_last": layers[-1].t if layers else 0.0}
     return SequenceResult(layers=layers, stats=stats)
 
@@ -365,6 +397,25 @@ def _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, step, cone_norm
             if ok:
                 return q, n, d, -1
     return None
+
+
+def _backtrack(ahead: dict, i: int, blocking: list, need_deg: float, allow_deg: float, repeat: int) -> int:
+    """Give the layers before ``i`` relaxed versions of the caps that layer ``i`` could not reach.
+
+    Layer i - k must satisfy the blocking facets with the angle α + k·Δ (Δ = 0.7 × the tilt the
+    band allows per layer, smaller on each repeated failure at the same layer), so the direction
+    turns towards them early enough to arrive at α by layer i. Returns how many layers to drop
+    and re-plan.
+    """
+    step = max(0.7 * allow_deg * 0.6 ** repeat, 1e-3)
+    back = int(min(i, max(2, math.ceil(need_deg / step) + 1 + repeat)))
+    for k in range(1, back + 1):
+        lst = ahead.setdefault(i - k, [])
+        for ms, a in blocking:
+            a_k = a + k * step
+            if a_k < 89.0:
+                lst.append((ms, a_k))
+    return back
 
 
 def _dedupe(normals: np.ndarray) -> np.ndarray:

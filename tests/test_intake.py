@@ -149,6 +149,17 @@ def test_cli_bad_input_has_no_traceback(tmp_path, content, name, code):
         assert code in r.stderr
 
 
+@pytest.mark.parametrize("name,code,words", [
+    ("public/torus.STL", "mesh_genus", "genus 1"),
+    ("public/teapot.stl", "mesh_several_bodies", "bodies"),
+    ("peer/branches_70_closed_low_res.stl", "skeleton_multi_branch", "branches"),
+])
+def test_cli_shared_rejections_have_no_traceback(tmp_path, name, code, words):
+    r = subprocess.run([sys.executable, "-m", "service.cli", "plan", str(shared_mesh(name)), "--out",
+                        str(tmp_path / "o"), "-q"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2 and code in r.stderr and words in r.stderr and "Traceback" not in r.stderr
+
+
 def test_cli_bad_parameter(tmp_path):
     r = subprocess.run([sys.executable, "-m", "service.cli", "plan", "x.stl", "--out", str(tmp_path),
                         "--param", "layer_thickness_max=0.5"], capture_output=True, text=True, timeout=60)

@@ -103,17 +103,17 @@ def test_layer_volumes_match_manifold3d(plan_cache):
 
 
 def test_exact_volume_agrees_with_tetwild(plan_cache):
-    pytetwild = pytest.importorskip("pytetwild")
+    pytest.importorskip("pytetwild")
+    from planner.crosscheck import slab_volume_tetwild
+    from planner.intake import intake_file
     mesh = shared_mesh("bent_column.stl")
     out = plan_cache(mesh)
-    res = plan_checks.check(mesh, out / "layers.json")
-    layers = res["doc"]["layers"]
-    # groups of consecutive layers give slabs thick enough for a coarse tetrahedralisation
-    for a, b in [(20, 40), (130, 150), (160, 185)]:
+    layers = json.loads((out / "layers.json").read_text())["layers"]
+    part = intake_file(str(mesh)).part
+    # groups of consecutive layers give slabs thick enough for a coarse tetrahedralisation,
+    # and single layers sampled along the plan
+    for a, b in [(130, 150), (100, 101), (150, 151)]:
         A, B = layers[a], layers[b]
-        slab = plan_checks.slab_mesh_manifold(res["mesh"], (A["origin"], A["normal"]), (B["origin"], B["normal"]))
-        v, f = pytetwild.tetrahedralize(slab.vertices.astype(np.float64), slab.faces.astype(np.int32), edge_length_fac=0.1, optimize=False)
-        t = v[f]
-        tv = np.abs(np.einsum("ij,ij->i", t[:, 1] - t[:, 0], np.cross(t[:, 2] - t[:, 0], t[:, 3] - t[:, 0]))).sum() / 6
+        tv = slab_volume_tetwild(part, (A["origin"], A["normal"]), (B["origin"], B["normal"]))
         ours = sum(L["volume"] for L in layers[a + 1: b + 1])
         assert abs(tv - ours) <= 0.01 * ours, (a, b, tv, ours)

@@ -76,3 +76,24 @@ def test_parameters_change_the_plan(tmp_path):
     b = plan_file(p, tmp_path / "b", PlanParams(nozzle_diameter=0.6))
     assert len(b.layers) < len(a.layers)
     assert max(L.k_max for L in b.layers) <= 0.54 + 1e-9
+
+
+@pytest.mark.slow
+def test_hook_that_turns_faster_than_one_layer_allows_is_anticipated(tmp_path):
+    # bend radius 20 mm to an 80° lean: the greedy alone falls behind the turn and must re-plan
+    mesh = sweep(bent_centreline(straight=10, bend_radius=20, lean_deg=80, tail=10), 5.0, 40)
+    p, out = _plan(tmp_path, mesh)
+    res = plan_checks.check(p, out / "layers.json")
+    _clean(res)
+    assert max(res["tilts"]) >= 80 - 45 - 0.5
+    report = __import__("json").loads((out / "report.json").read_text())
+    assert report["sequence"]["backtracks"] >= 1
+
+
+def test_plan_is_deterministic(tmp_path):
+    mesh = tapered_column(height=5.0)
+    p = tmp_path / "c.stl"
+    mesh.export(p)
+    a = plan_file(p, tmp_path / "a", PlanParams())
+    b = plan_file(p, tmp_path / "b", PlanParams())
+    assert (tmp_path / "a" / "layers.json").read_bytes() == (tmp_path / "b" / "layers.json").read_bytes()
