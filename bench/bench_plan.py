@@ -18,26 +18,39 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-import trimesh
-
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = Path(os.environ.get("HOLLOWPRINT_SHARED", ROOT.parent / "shared"))
+
+
+# The parent stays small (stdlib only): Linux keeps a process's peak RSS across exec, so a
+# parent that had loaded a big mesh would inflate every child's reported peak memory.
+SUBDIVIDE = """
+import sys, trimesh
+src, faces, dst = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+m = trimesh.load(src, force="mesh")
+while len(m.faces) * 4 <= faces * 1.5:
+    m = m.subdivide()
+if len(m.faces) < 0.6 * faces:
+    m = m.subdivide()
+m.export(dst)
+"""
 
 
 def subdivided(src: Path, faces: int, out: Path) -> Path:
     if faces <= 0:
         return src
     dst = out / f"{src.stem}_{faces // 1000}k.stl"
-    if dst.exists():
-        return dst
-    m = trimesh.load(src, force="mesh")
-    while len(m.faces) * 4 <= faces * 1.5:
-        m = m.subdivide()
-    if len(m.faces) < 0.6 * faces:
-        m = m.subdivide()
-    m.export(dst)
+    if not dst.exists():
+        subprocess.run([sys.executable, "-c", SUBDIVIDE, str(src), str(faces), str(dst)], check=True)
     return dst
+
+
+def stl_faces(path: Path) -> int:
+    with open(path, "rb") as f:
+        head = f.read(84)
+    if not head[:5].lower() == b"solid" and len(head) == 84:
+        return int.from_bytes(head[80:84], "little")
+    return -1
 
 
 def run_plan(mesh: Path, out: Path) -> dict:
@@ -79,7 +92,7 @@ def main() -> int:
         src = SHARED / "meshes" / f"{name}.stl"
         for size in [int(s) for s in a.sizes.split(",")]:
             mesh = subdivided(src, size, out)
-            faces = len(trimesh.load(mesh, force="mesh").faces)
+            faces = stl_faces(mesh)
             d = out / f"{mesh.stem}"
             d.mkdir(exist_ok=True)
             plan = run_plan(mesh, d)
@@ -87,8 +100,11 @@ def main() -> int:
             rows.append((name, faces, plan, prusa))
             print(json.dumps({"mesh": name, "faces": faces, "plan": plan, "prusa": prusa}), flush=True)
     print()
-    print(f"machine: {platform.node()} {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
-          f"numpy {np.__version__}, trimesh {trimesh.__version__}, date {time.strftime('%Y-%m-%d')}")
+    vers = subprocess.run([sys.executable, "-c", "import numpy, scipy, trimesh; print(numpy.__version__, "
+                           "scipy.__version__, trimesh.__version__)"], capture_output=True, text=True).stdout.split()
+    prusa = subprocess.run(["dpkg-query", "-W", "-f=${Version}", "prusa-slicer"], capture_output=True, text=True).stdout
+    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+          f"numpy/scipy/trimesh {'/'.join(vers)}, PrusaSlicer {prusa or 'n/a'}, date {time.strftime('%Y-%m-%d')}")
     print()
     print("| mesh | faces | layers | intake s | skeleton s | sequence s | verify s | artefacts s | plan total s | peak RSS MB | PrusaSlicer s | ratio |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")

@@ -86,3 +86,8 @@ class FaceGrid:
         h = (part.vertices[vid] - p0) @ n
         j = int(np.argmax(h))
         return float(h[j]), part.vertices[vid[j]]
+
+    def height_bounds(self, p0: np.ndarray, n: np.ndarray) -> tuple[float, float]:
+        """(lower, upper) bounds of the part's largest height (v - p0)·n, from the cells alone."""
+        hc = (self.centres - p0) @ n
+        return float((hc - self.reach).max()), float((hc + self.reach).max())

@@ -38,8 +38,11 @@ def plate_faces(part: Part) -> np.ndarray:
 
 
 def neighbourhood(part: Part, origin, normal, threshold: float, s: np.ndarray | None = None,
-                  height_tol: float = 1e-6) -> np.ndarray:
-    """Indices of the facets in N(S0) for the plane (origin, normal)."""
+                  height_tol: float = 1e-6, eligible: np.ndarray | None = None) -> np.ndarray:
+    """Indices of the facets in N(S0) for the plane (origin, normal).
+
+    ``eligible`` (m,) bool: the facets that may count (default: real faces not on the plate).
+    """
     n = np.asarray(normal, float)
     if s is None:
         s = (part.vertices - np.asarray(origin, float)) @ n
@@ -47,7 +50,8 @@ def neighbourhood(part: Part, origin, normal, threshold: float, s: np.ndarray | 
     fa = above[part.faces]
     cnt = fa.sum(axis=1)
     cut = np.flatnonzero((cnt > 0) & (cnt < 3))
-    eligible = ~part.virtual & ~plate_faces(part)
+    if eligible is None:
+        eligible = ~part.virtual & ~plate_faces(part)
     if len(cut) == 0:
         return np.zeros(0, np.int64)
     sources = np.unique(part.faces[cut])

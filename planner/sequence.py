@@ -136,15 +136,26 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     ahead: dict[int, list[tuple[np.ndarray, float]]] = {}
     backtracks = 0
     fails: dict[int, int] = {}
+    span_prev: float | None = None       # extent of the previous section (mm), bounds the tilt per layer
+    full_step = True
     while True:
         i = len(layers)
         if i >= p.max_layers:
             raise InfeasibleSequence(f"the plan exceeds max_layers = {p.max_layers} at layer {i}", layer=i)
         u, v = plane_frame(n0)
-        h_top, top_v = grid.highest(part, p0, n0)          # the part's highest point above P0
+        # the part's highest point above P0 (exactly only when the top is near)
+        h_lo, h_hi = grid.height_bounds(p0, n0)
+        if h_lo > kmax + 2 * kmin + 1.0:
+            h_top, top_v = h_lo, None
+        else:
+            h_top, top_v = grid.highest(part, p0, n0)
         final = h_top <= kmax - eps_k
         # work on the band of faces the next plane can reach; the rest lies wholly below or above
-        bp, below_sums = _band(part, grid, p0, n0, math.inf if final else kmax, math.sqrt(2) * tan_step,
+        # the band allows about (k_max - k_min)/span of tilt across a section: a trust region a little
+        # larger than that keeps the band of faces narrow; a solution on its edge is re-solved in full
+        step = tan_step if (full_step or not span_prev) else min(tan_step, max(2.5 * (kmax - kmin) / span_prev,
+                                                                              math.tan(math.radians(0.2))))
+        bp, below_sums = _band(part, grid, p0, n0, math.inf if final else kmax, math.sqrt(2) * step,
                                BAND_MARGIN)
         h = (bp.vertices - p0) @ n0                        # heights above P0 along n0
         real_b = ~bp.virtual & ~plate_faces(part)[bp.meta["fid"]]
@@ -169,7 +180,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         oh = float((o - p0) @ n0)
 
         # the cone of N(S0)
-        nb = neighbourhood(bp, p0, n0, p.geodesic_radius, s=h)
+        nb = neighbourhood(bp, p0, n0, p.geodesic_radius, s=h, eligible=real_b)
         nb = nb[real_b[nb]]
         cone_normals = bp.face_normals[nb]
 
@@ -177,7 +188,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             mu, mv, mn = ms @ u, ms @ v, ms @ n0
             rhs = mn + (sin_lim - tol.cone) * s_factor
             # a cap that holds over the whole trust region can never bind: leave it out of the LP
-            live = rhs - (np.abs(mu) + np.abs(mv)) * tan_step <= 0
+            live = rhs - (np.abs(mu) + np.abs(mv)) * step <= 0
             A = np.column_stack([np.zeros(int(live.sum())), mu[live], mv[live]])
             cuts.add(A, rhs[live])
 
@@ -199,12 +210,12 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         zu, zv, zn = z @ u, z @ v, z @ n0
         cuts.add(np.array([[0.0, zu, zv]]), np.array([zn - max(cos_tilt, 1e-6)]))
         # leave at least k_min for a last layer: stay k_min below the top, or take it all
-        if not final and h_top < kmax + 2 * kmin:
+        if not final and top_v is not None and h_top < kmax + 2 * kmin:
             x, y = xy(top_v[None, :])
             cuts.add(np.array([[1.0, x[0], y[0]]]), np.array([h_top - 1.5 * kmin - oh - eps_k]))
 
         objective = -np.array([area0, mom0[0] - area0 * ((o - p0) @ u), mom0[1] - area0 * ((o - p0) @ v)])
-        bounds = [(None, None), (-tan_step, tan_step), (-tan_step, tan_step)]
+        bounds = [(None, None), (-step, step), (-step, step)]
 
         def plane_of(x):
             c, a, bb = x
@@ -278,7 +289,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             # the facets a layer deposits depend on where its plane lies (a thin slot can be
             # crossed in one layer but not entered): scan the offset at search_tolerance steps
             accepted = _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, p.search_tolerance,
-                                     cone_normals, alpha_eff, tan_step)
+                                     cone_normals, alpha_eff, step)
             lp_solves += 1
         if accepted is None:
             extra = np.unique(np.concatenate(flagged)) if flagged else np.zeros(0, np.int64)
@@ -304,7 +315,15 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 continue
             raise err
         q, n, d, iters = accepted
+        if step < tan_step:
+            w = n / float(n @ n0)
+            if max(abs(float(w @ u)), abs(float(w @ v))) >= step * (1 - 1e-6):
+                full_step = True          # the narrow trust region bound the solution: solve again in full
+                continue
+        full_step = False
         segP, sP, k, dots = d["segP"], d["sP"], d["k"], d["dots"]
+        pts_sec = segP.edge_points
+        span_prev = float(np.ptp(pts_sec @ np.column_stack([u, v]), axis=0).max()) if len(pts_sec) else None
         t = skeleton.first_crossing(q, n, t0)
         if t is None or t <= t0:
             t = t0 + 1e-6
@@ -324,7 +343,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             progress(frac, f"layer {i}: t={t:.4f} tilt={math.degrees(math.acos(np.clip(n[2], -1, 1))):.2f}° "
                            f"k=[{k.min():.3f}, {k.max():.3f}]")
         p0, n0, t0, V0 = origin, n, float(t), V
-        if final or grid.highest(part, q, n)[0] <= tol.top + 1e-9:
+        if final or (grid.height_bounds(q, n)[0] <= tol.top and grid.highest(part, q, n)[0] <= tol.top + 1e-9):
             break
     # normalise t so the last layer sits at t = 1 when the tip extension was used
     stats = {"layers": len(layers), "lp_solves": lp_solves, "backtracks": backtracks,
