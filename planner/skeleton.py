@@ -121,7 +121,7 @@ def extract_skeleton(part: Part, samples: int = 2000, seed: int = 0) -> Skeleton
     if poly is None or np.linalg.norm(poly[-1] - poly[0]) < 0.2 * height:
         # a squat part contracts to a point: its skeleton is the principal axis through it
         poly = _principal_axis(part)
-        info["fallback"] = "the contraction collapsed (squat part): principal axis used"
+        info["fallback"] = "the contraction collapsed to a point (a compact part): principal axis used"
     if poly[0, 2] > poly[-1, 2]:
         poly = poly[::-1]
     return _finish(part, poly, radius_mm=0.02 * np.linalg.norm(hi - lo), info=info)
@@ -227,7 +227,7 @@ def _contract(P0: np.ndarray, rings: np.ndarray):
         P = Pn
         iters = it + 1
         hist.append(round(a, 4))
-        if hist[-2] - a < 0.01:
+        if hist[-2] - a < 0.01 and it >= 2:      # a stall only counts after a few iterations
             break
         WL = min(WL * 3.0, 2048.0)
         WH = np.minimum(WH0 * s0 / st, 1e4)
