@@ -197,9 +197,10 @@ def _repair(mesh: trimesh.Trimesh, repairs: list, allowed: bool) -> trimesh.Trim
     degenerate = (area <= 1e-12 * max(mesh.scale, 1e-12) ** 2) | (faces[:, 0] == faces[:, 1]) | \
         (faces[:, 1] == faces[:, 2]) | (faces[:, 0] == faces[:, 2])
     key = np.sort(faces, axis=1)
-    _, first = np.unique(key, axis=0, return_index=True)
-    duplicate = np.ones(len(faces), bool)
-    duplicate[first] = False
+    order = np.lexsort((key[:, 2], key[:, 1], key[:, 0]))
+    sk = key[order]
+    duplicate = np.zeros(len(faces), bool)
+    duplicate[order[1:]] = np.all(sk[1:] == sk[:-1], axis=1)
     drop = degenerate | duplicate
     needs = merged or drop.any()
     if needs and not allowed:

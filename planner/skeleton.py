@@ -145,27 +145,31 @@ def _principal_axis(part: Part) -> np.ndarray:
 # --- contraction ------------------------------------------------------------------------
 
 def _rings(P: np.ndarray, k: int) -> np.ndarray:
-    """(T, 3) int ring triangles (i, j, l) with i the centre point."""
+    """(T, 3) int ring triangles (i, j, l) with i the centre point.
+
+    Each point's kNN (itself first) are projected onto their PCA plane (one batched SVD) and
+    Delaunay-triangulated; the triangles incident to the point form its 1-ring.
+    """
     tree = cKDTree(P)
     _, knn = tree.query(P, k=k)
-    tris = []
+    Q = P[knn] - P[knn].mean(axis=1, keepdims=True)              # (n, k, 3)
+    _, _, vt = np.linalg.svd(Q, full_matrices=False)              # batched
+    Q2 = np.einsum("nkj,nij->nki", Q, vt[:, :2, :])              # (n, k, 2)
+    out = []
     for i in range(len(P)):
-        nb = knn[i]
-        q = P[nb] - P[nb].mean(axis=0)
         try:
-            _, _, vt = np.linalg.svd(q, full_matrices=False)
-            q2 = q @ vt[:2].T
-            d = Delaunay(q2)
+            simp = Delaunay(Q2[i]).simplices
         except Exception:
             continue
-        simp = d.simplices
-        has = (simp == 0).any(axis=1)   # nb[0] is i itself
-        for s in simp[has]:
-            s = np.roll(s, -int(np.flatnonzero(s == 0)[0]))
-            tris.append(nb[s])
-    if not tris:
+        has = simp[(simp == 0).any(axis=1)]
+        if not len(has):
+            continue
+        shift = np.argmax(has == 0, axis=1)
+        idx = (shift[:, None] + np.arange(3)[None, :]) % 3
+        out.append(knn[i][np.take_along_axis(has, idx, axis=1)])
+    if not out:
         raise SkeletonError("could not build point neighbourhoods for the skeleton (degenerate sampling)")
-    return np.array(tris, dtype=np.int64)
+    return np.vstack(out).astype(np.int64)
 
 
 def _cot_laplacian(P: np.ndarray, rings: np.ndarray) -> csr_matrix:
