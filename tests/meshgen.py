@@ -19,10 +19,10 @@ def sweep(centre: np.ndarray, radius, segments: int = 48, cap_top: bool = True,
     c = np.asarray(centre, float)
     m = len(c)
     r = np.broadcast_to(np.asarray(radius, float), (m,))
-    tan = np.gradient(c, axis=0)
+    tan = np.gradient(c, axis=0, edge_order=2)
     tan /= np.linalg.norm(tan, axis=1, keepdims=True)
+    tan[0] = [0.0, 0.0, 1.0]                       # the base ring lies flat on the plate
     ref = np.array([1.0, 0.0, 0.0])
-    u = np.cross(tan[0], np.cross(ref, tan[0]))
     u = ref - (ref @ tan[0]) * tan[0]
     u /= np.linalg.norm(u)
     us = [u]

@@ -97,3 +97,17 @@ def test_plan_is_deterministic(tmp_path):
     a = plan_file(p, tmp_path / "a", PlanParams())
     b = plan_file(p, tmp_path / "b", PlanParams())
     assert (tmp_path / "a" / "layers.json").read_bytes() == (tmp_path / "b" / "layers.json").read_bytes()
+
+
+@pytest.mark.slow
+def test_s_curve_tilts_both_ways(tmp_path):
+    # an S whose lean reaches 51° one way and then the other: the direction must swing back
+    z = np.arange(0.0, 80.0 + 1e-9, 0.4)
+    x = 16.0 * np.sin(np.pi * z / 40.0) ** 2 * np.where(z < 40.0, 1.0, -1.0)
+    mesh = sweep(np.column_stack([x, np.zeros_like(z), z]), 4.0, 40)
+    p, out = _plan(tmp_path, mesh)
+    res = plan_checks.check(p, out / "layers.json")
+    _clean(res)
+    doc = res["doc"]["layers"]
+    nx = [L["normal"][0] for L in doc]
+    assert max(nx) > 0.05 and min(nx) < -0.05, "the build direction must lean to both sides"
