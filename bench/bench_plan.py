@@ -110,7 +110,6 @@ def main() -> int:
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name, faces, plan, prusa in rows:
         if "error" in plan:
-            tl = plan["timings"] if "timings" in plan else {}
             print(f"| {name} | {faces} | failed: {plan['error'][:80]} | | | | | | {plan['wall']:.1f} | | "
                   f"{prusa.get('wall', float('nan')):.1f} | |")
             continue

@@ -15,7 +15,6 @@ import numpy as np
 import trimesh
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
-from scipy.spatial import ConvexHull
 from scipy.spatial.transform import Rotation
 
 from . import errors
@@ -27,6 +26,8 @@ from .part import Part
 SMALL_HOLE_FRACTION = 0.05
 #: bodies with less than this fraction of the total area are stray fragments (dropped)
 FRAGMENT_AREA_FRACTION = 1e-3
+#: a base candidate must cover at least this fraction of the surface
+BASE_MIN_AREA_FRACTION = 0.01
 #: flat faces within this relative area of the largest compete on closeness to -Z
 BASE_AREA_TIE = 0.02
 
@@ -139,6 +140,8 @@ def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") 
 
     # orient and place ----------------------------------------------------------------
     rot, how = _orientation(verts, faces, virtual, params)
+    if how["mode"] == "as_is":
+        warnings.append(f"orientation: {how['reason']}")
     vr = verts @ rot.T
     base_z = vr[:, 2].min()
     low = vr[:, 2] <= base_z + 1e-6 * scale + 1e-9
@@ -306,14 +309,17 @@ def _orientation(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, params: Plan
         for lo in range(0, len(areas), 64):              # blocks keep the (n, 64) products small
             blk = slice(lo, lo + 64)
             support[blk] = (v @ normals[blk].T).max(axis=0) - anchor_off[blk] <= 1e-6 * scale + 1e-9
-        cand = np.flatnonzero(support & (areas > 0))
+        # a base must be a real face of the part, not a sliver: at least 1 % of its surface
+        total_area = float(mesh.area_faces.sum())
+        cand = np.flatnonzero(support & (areas >= BASE_MIN_AREA_FRACTION * total_area))
         if len(cand):
             amax = areas[cand].max()
             near = cand[areas[cand] >= (1 - BASE_AREA_TIE) * amax]
             # among (near-)equal candidates keep the one closest to the file's own down (-Z)
             best = near[np.argmax(-normals[near, 2])]
     if best is None:
-        return np.eye(3), {"mode": "as_is", "reason": "no flat face on the convex hull"}
+        return np.eye(3), {"mode": "as_is", "reason": "no flat face of at least 1 % of the surface lies on the "
+                                                      "convex hull: the file's orientation is kept"}
     m = normals[best]
     rot = trimesh.geometry.align_vectors(m, [0.0, 0.0, -1.0])[:3, :3]
     return rot, {"mode": "largest_flat_base", "base_area": float(areas[best]),

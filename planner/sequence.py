@@ -173,7 +173,6 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
 
         cuts = _Cuts()
         # thickness band: the contours at heights k_min and k_max
-        s_est = 1.0
         seg_lo = section_segments(bp, p0 + (kmin + eps_k) * n0, n0, s=h - (kmin + eps_k))
         seg_hi = section_segments(bp, p0 + (kmax - eps_k) * n0, n0, s=h - (kmax - eps_k))
         lo_pts, hi_pts = seg_lo.edge_points, seg_hi.edge_points
@@ -321,7 +320,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 full_step = True          # the narrow trust region bound the solution: solve again in full
                 continue
         full_step = False
-        segP, sP, k, dots = d["segP"], d["sP"], d["k"], d["dots"]
+        segP, k, dots = d["segP"], d["k"], d["dots"]
         pts_sec = segP.edge_points
         span_prev = float(np.ptp(pts_sec @ np.column_stack([u, v]), axis=0).max()) if len(pts_sec) else None
         t = skeleton.first_crossing(q, n, t0)

@@ -12,7 +12,6 @@ from planner.cone import SupportCone
 from planner.intake import intake_bytes
 from planner.section import section_polygons, section_segments, section_area_moments
 from planner.volume import volume_below
-from tests import plan_checks
 
 
 def _part(mesh):

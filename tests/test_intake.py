@@ -1,7 +1,6 @@
 """Intake: formats, units, orientation, repairs and the typed rejections."""
 from __future__ import annotations
 
-import io
 import os
 import subprocess
 import sys

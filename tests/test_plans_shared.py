@@ -95,7 +95,6 @@ def test_layer_volumes_match_manifold3d(plan_cache):
     out = plan_cache(mesh)
     res = plan_checks.check(mesh, out / "layers.json")
     layers = res["doc"]["layers"]
-    prev = {0: (np.zeros(3), np.array([0, 0, 1.0]))}
     for j in [1, 60, 140, 150, 170, len(layers) - 2]:
         A, B = layers[j - 1], layers[j]
         v = plan_checks.slab_volume_manifold(res["mesh"], (A["origin"], A["normal"]), (B["origin"], B["normal"]))

@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 
 from planner import errors
-from planner.intake import intake_bytes
 from planner.params import PlanParams
 from planner.pipeline import plan_file
 from tests import plan_checks
@@ -94,8 +93,8 @@ def test_plan_is_deterministic(tmp_path):
     mesh = tapered_column(height=5.0)
     p = tmp_path / "c.stl"
     mesh.export(p)
-    a = plan_file(p, tmp_path / "a", PlanParams())
-    b = plan_file(p, tmp_path / "b", PlanParams())
+    plan_file(p, tmp_path / "a", PlanParams())
+    plan_file(p, tmp_path / "b", PlanParams())
     assert (tmp_path / "a" / "layers.json").read_bytes() == (tmp_path / "b" / "layers.json").read_bytes()
 
 
