@@ -54,6 +54,12 @@ ProgressFn = Callable[[float, str], None]
 
 #: how often a plan may step back to tilt earlier before it gives up
 MAX_BACKTRACKS = 60
+#: steering: how many layers before a blocked one are re-planned, and for how many after it
+STEER_BACK = 6
+STEER_AFTER = 8
+#: steering stops being tried once the sequence stage has run this long (s): a clear failure
+#: soon beats a search that cannot end well
+STEER_SECONDS = 6.0
 #: only shortfalls up to this multiple of the per-layer tilt allowance are anticipated
 BACKTRACK_MAX_RATIO = 8.0
 
@@ -136,6 +142,10 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     ahead: dict[int, list[tuple[np.ndarray, float]]] = {}
     backtracks = 0
     fails: dict[int, int] = {}
+    # steering: target directions for a range of layers, tried when a thin feature blocks the plan
+    hint: dict[int, np.ndarray] = {}
+    hint_tries: dict[int, int] = {}
+    steer_deadline = STEER_SECONDS
     span_prev: float | None = None       # extent of the previous section (mm), bounds the tilt per layer
     full_step = True
     while True:
@@ -215,6 +225,17 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
 
         objective = -np.array([area0, mom0[0] - area0 * ((o - p0) @ u), mom0[1] - area0 * ((o - p0) @ v)])
         bounds = [(None, None), (-step, step), (-step, step)]
+        if i in hint:
+            # steer towards the hinted direction as fast as the band allows (tilt first, volume second)
+            w = hint[i] / float(hint[i] @ n0)
+            ad, bd = -float(w @ u), -float(w @ v)
+            if abs(ad) + abs(bd) > 1e-9:
+                bounds = [(None, None), (min(0.0, ad, step), max(0.0, ad)) if abs(ad) > 1e-12 else (0.0, 0.0),
+                          (min(0.0, bd), max(0.0, bd)) if abs(bd) > 1e-12 else (0.0, 0.0)]
+                bounds[1] = (max(bounds[1][0], -step), min(bounds[1][1], step))
+                bounds[2] = (max(bounds[2][0], -step), min(bounds[2][1], step))
+                big = 10.0 * area0 * kmax / max(ad * ad + bd * bd, 1e-12)
+                objective = objective - big * np.array([0.0, ad, bd])
 
         def plane_of(x):
             c, a, bb = x
@@ -311,6 +332,28 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                     progress(min(0.999, float(p0[2]) / max(total_height, 1e-9)),
                              f"layer {i}: needs {err.details['tilt_needed_deg']:.2f}° of tilt; re-planning from "
                              f"layer {i - back} to tilt earlier")
+                continue
+            # a thin feature (a slot or ledge a parallel plane has to enter): steer the layers before it
+            # towards slightly tilted directions, one candidate at a time, and re-plan from there
+            cand = _steer_candidates(n0)
+            k_try = hint_tries.get(i, 0)
+            if (i > 0 and k_try < len(cand) and backtracks < MAX_BACKTRACKS + len(cand)
+                    and time.perf_counter() - t_start < steer_deadline):
+                hint_tries[i] = k_try + 1
+                backtracks += 1
+                back = int(min(i, STEER_BACK))
+                for j in range(i - back, i + STEER_AFTER):
+                    hint[j] = cand[k_try]
+                del layers[i - back:]
+                if layers:
+                    last = layers[-1]
+                    p0, n0, t0, V0 = last.origin, last.normal, last.t, last.extras["V_below"]
+                else:
+                    p0, n0, t0, V0 = np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0]), z.copy(), 0.0, 0.0
+                if progress is not None:
+                    progress(min(0.999, float(p0[2]) / max(total_height, 1e-9)),
+                             f"layer {i}: blocked by a thin feature; trying a steered direction "
+                             f"({k_try + 1}/{len(cand)}) from layer {i - back}")
                 continue
             raise err
         q, n, d, iters = accepted
@@ -414,7 +457,29 @@ def _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, step, cone_norm
             ok, d = exact(q, n)
             if ok:
                 return q, n, d, -1
+    # then a ring of small tilts around the previous direction, on a coarser offset grid: a
+    # slightly tilted plane can cross a thin feature that a parallel one has to enter
+    coarse = np.linspace(kmax, kmin, 48)
+    for frac in (0.5, 1.0):
+        for ang in np.linspace(0.0, 2 * np.pi, 12, endpoint=False):
+            a, b = frac * tan_step * math.cos(ang), frac * tan_step * math.sin(ang)
+            for c in coarse:
+                q, n = plane_of(np.array([c, a, b]))
+                ok, d = exact(q, n)
+                if ok:
+                    return q, n, d, -1
     return None
+
+
+def _steer_candidates(n0: np.ndarray) -> list[np.ndarray]:
+    """Directions 0.5°–2.5° away from n0 in 8 azimuths (nearest first)."""
+    u, v = plane_frame(n0)
+    out = []
+    for deg in (1.0, 2.0):
+        t = math.tan(math.radians(deg))
+        for ang in np.linspace(0.0, 2 * np.pi, 8, endpoint=False):
+            out.append(unit(n0 + t * (math.cos(ang) * u + math.sin(ang) * v)))
+    return out
 
 
 def _backtrack(ahead: dict, i: int, blocking: list, need_deg: float, allow_deg: float, repeat: int) -> int:
