@@ -91,3 +91,12 @@ class FaceGrid:
         """(lower, upper) bounds of the part's largest height (v - p0)·n, from the cells alone."""
         hc = (self.centres - p0) @ n
         return float((hc - self.reach).max()), float((hc + self.reach).max())
+
+    def faces_in_box(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        """Indices of every face that may have its centroid inside the box [lo, hi] (a superset)."""
+        inside = np.all((self.centres + self.reach[:, None] >= lo) & (self.centres - self.reach[:, None] <= hi), axis=1)
+        cand = np.flatnonzero(inside)
+        starts, ends = self.indptr[cand], self.indptr[cand + 1]
+        lens = ends - starts
+        idx = np.repeat(starts - np.concatenate([[0], np.cumsum(lens)[:-1]]), lens) + np.arange(lens.sum())
+        return self.faces[idx]

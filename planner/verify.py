@@ -12,6 +12,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from .errors import VerificationFailed
+from .grid import FaceGrid
 from .neighbourhood import plate_faces
 from .params import PlanParams
 from .part import Part
@@ -26,6 +27,8 @@ def verify_layers(part: Part, layers: list[Layer], params: PlanParams) -> dict:
     real = ~part.virtual & ~plate_faces(part)
     cent, fn = part.centroids, part.face_normals
     edge = float(np.median(part.edge_lengths))
+    grid = part.meta.get("_grid") or FaceGrid.build(part)
+    part.meta["_grid"] = grid
     prev_o, prev_n, prev_t = np.zeros(3), np.array([0.0, 0.0, 1.0]), -1.0
     problems: list[str] = []
     worst_dot = 1.0
@@ -38,8 +41,12 @@ def verify_layers(part: Part, layers: list[Layer], params: PlanParams) -> dict:
         k = ((pts - prev_o) @ prev_n) / (n @ prev_n)
         if k.min() < kmin - TOL or k.max() > kmax + TOL:
             problems.append(f"layer {L.index}: thickness {k.min():.4f}–{k.max():.4f} outside [{kmin:g}, {kmax:g}]")
-        between = (((cent - prev_o) @ prev_n) >= -1e-3) & (((cent - L.origin) @ n) <= 1e-3) & real
-        idx = np.flatnonzero(between)
+        # only faces whose centroid can be near the region matter: a box query on the face grid
+        reach = kmax + 3 * edge
+        cand = grid.faces_in_box(pts.min(axis=0) - reach, pts.max(axis=0) + reach)
+        cc = cent[cand]
+        between = (((cc - prev_o) @ prev_n) >= -1e-3) & (((cc - L.origin) @ n) <= 1e-3) & real[cand]
+        idx = cand[between]
         if len(idx):
             near = np.isfinite(cKDTree(pts).query(cent[idx], distance_upper_bound=kmax + 3 * edge)[0])
             d = fn[idx[near]] @ n
