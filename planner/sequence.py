@@ -198,12 +198,27 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             rhs = mn + (sin_lim - tol.cone) * s_factor
             # a cap that holds over the whole trust region can never bind: leave it out of the LP
             live = rhs - (np.abs(mu) + np.abs(mv)) * step <= 0
-            A = np.column_stack([np.zeros(int(live.sum())), mu[live], mv[live]])
-            cuts.add(A, rhs[live])
+            mu, mv, rhs = mu[live], mv[live], rhs[live]
+            pos = rhs > 1e-12
+            if pos.sum() > 8:
+                # a·m_u + b·m_v <= r with r > 0 is (a, b)·p <= 1 for p = (m_u, m_v)/r: only the points on
+                # the convex hull of the p's can bind (max of a linear function over a set)
+                pts = np.column_stack([mu[pos], mv[pos]]) / rhs[pos, None]
+                try:
+                    keep = np.zeros(len(rhs), bool)
+                    keep[np.flatnonzero(pos)[ConvexHull(pts).vertices]] = True
+                    keep |= ~pos
+                    mu, mv, rhs = mu[keep], mv[keep], rhs[keep]
+                except Exception:       # degenerate (collinear) point sets: keep every row
+                    pass
+            cuts.add(np.column_stack([np.zeros(len(rhs)), mu, mv]), rhs)
 
-        def add_band(pts_lo, pts_hi, s_factor):
+        def add_band(pts_lo, pts_hi, s_factor, thin=False):
             # a linear function's extremes over a point set sit on its convex hull: keep hull points only
             pts_lo, pts_hi = _hull_points(pts_lo, xy), _hull_points(pts_hi, xy)
+            if thin:
+                # the LP only needs the contours roughly: the exact check adds whatever it misses as cuts
+                pts_lo, pts_hi = pts_lo[:: max(1, len(pts_lo) // 24)], pts_hi[:: max(1, len(pts_hi) // 24)]
             if len(pts_hi):
                 x, y = xy(pts_hi)
                 cuts.add(np.column_stack([np.ones_like(x), x, y]), np.full(len(x), kmax / s_factor - eps_k - oh))
@@ -211,7 +226,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 x, y = xy(pts_lo)
                 cuts.add(-np.column_stack([np.ones_like(x), x, y]), -np.full(len(x), kmin / s_factor + eps_k - oh))
 
-        add_band(lo_pts, hi_pts, 1.0)
+        add_band(lo_pts, hi_pts, 1.0, thin=True)
         add_cone(_dedupe(cone_normals), 1.0)
         for ms, a_deg in ahead.get(i, []):
             add_cone(ms, 1.0, math.sin(math.radians(a_deg)))
