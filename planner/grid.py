@@ -49,6 +49,15 @@ class FaceGrid:
         indptr = np.concatenate([[0], np.cumsum(counts)])
         return cls(centres, reach, indptr, order, det_sum, cross_sum)
 
+    def faces_of(self, cells: np.ndarray) -> np.ndarray:
+        """Face indices of the given cells, concatenated (vectorised CSR gather)."""
+        starts, ends = self.indptr[cells], self.indptr[cells + 1]
+        lens = ends - starts
+        if not len(lens):
+            return np.zeros(0, np.int64)
+        idx = np.repeat(starts - np.concatenate([[0], np.cumsum(lens)[:-1]]), lens) + np.arange(lens.sum())
+        return self.faces[idx]
+
     def classify(self, p0: np.ndarray, n0: np.ndarray, lower: float, upper: float, slope: float):
         """Cells wholly below ``h < -(slope·R + lower)``, wholly above ``h > upper + slope·R``, or neither.
 
@@ -61,13 +70,7 @@ class FaceGrid:
         widen = slope * (rc + self.reach)
         below = hc + self.reach < -(widen + lower)
         above = hc - self.reach > upper + widen
-        cand = np.flatnonzero(~below & ~above)
-        if len(cand) == 0:
-            return below, np.zeros(0, np.int64)
-        starts, ends = self.indptr[cand], self.indptr[cand + 1]
-        lens = ends - starts
-        idx = np.repeat(starts - np.concatenate([[0], np.cumsum(lens)[:-1]]), lens) + np.arange(lens.sum())
-        return below, self.faces[idx]
+        return below, self.faces_of(np.flatnonzero(~below & ~above))
 
     def highest(self, part: Part, p0: np.ndarray, n: np.ndarray) -> tuple[float, np.ndarray]:
         """The largest height (v - p0)·n over the part's vertices, and that vertex.
@@ -78,11 +81,7 @@ class FaceGrid:
         hc = (self.centres - p0) @ n
         ub = hc + self.reach
         lb = hc - self.reach
-        cand = np.flatnonzero(ub >= lb.max())
-        starts, ends = self.indptr[cand], self.indptr[cand + 1]
-        lens = ends - starts
-        idx = np.repeat(starts - np.concatenate([[0], np.cumsum(lens)[:-1]]), lens) + np.arange(lens.sum())
-        vid = np.unique(part.faces[self.faces[idx]])
+        vid = np.unique(part.faces[self.faces_of(np.flatnonzero(ub >= lb.max()))])
         h = (part.vertices[vid] - p0) @ n
         j = int(np.argmax(h))
         return float(h[j]), part.vertices[vid[j]]
@@ -95,8 +94,4 @@ class FaceGrid:
     def faces_in_box(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
         """Indices of every face that may have its centroid inside the box [lo, hi] (a superset)."""
         inside = np.all((self.centres + self.reach[:, None] >= lo) & (self.centres - self.reach[:, None] <= hi), axis=1)
-        cand = np.flatnonzero(inside)
-        starts, ends = self.indptr[cand], self.indptr[cand + 1]
-        lens = ends - starts
-        idx = np.repeat(starts - np.concatenate([[0], np.cumsum(lens)[:-1]]), lens) + np.arange(lens.sum())
-        return self.faces[idx]
+        return self.faces_of(np.flatnonzero(inside))

@@ -130,10 +130,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     part.meta["_grid"] = grid
 
     # P0: the plate
-    p0 = np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0])
-    n0 = z.copy()
-    t0 = 0.0
-    V0 = 0.0
+    plate = (np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0]), z.copy(), 0.0, 0.0)
+    p0, n0, t0, V0 = plate
     layers: list[Layer] = []
     t_start = time.perf_counter()
     lp_solves = 0
@@ -338,11 +336,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 back = _backtrack(ahead, i, blocking, err.details["tilt_needed_deg"],
                                   err.details["tilt_allowed_deg"], fails[i] - 1)
                 del layers[i - back:]
-                if layers:
-                    last = layers[-1]
-                    p0, n0, t0, V0 = last.origin, last.normal, last.t, last.extras["V_below"]
-                else:
-                    p0, n0, t0, V0 = np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0]), z.copy(), 0.0, 0.0
+                p0, n0, t0, V0 = _state_after(layers, plate)
                 if progress is not None:
                     progress(min(0.999, float(p0[2]) / max(total_height, 1e-9)),
                              f"layer {i}: needs {err.details['tilt_needed_deg']:.2f}° of tilt; re-planning from "
@@ -360,11 +354,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 for j in range(i - back, i + STEER_AFTER):
                     hint[j] = cand[k_try]
                 del layers[i - back:]
-                if layers:
-                    last = layers[-1]
-                    p0, n0, t0, V0 = last.origin, last.normal, last.t, last.extras["V_below"]
-                else:
-                    p0, n0, t0, V0 = np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0]), z.copy(), 0.0, 0.0
+                p0, n0, t0, V0 = _state_after(layers, plate)
                 if progress is not None:
                     progress(min(0.999, float(p0[2]) / max(total_height, 1e-9)),
                              f"layer {i}: blocked by a thin feature; trying a steered direction "
@@ -484,6 +474,14 @@ def _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, step, cone_norm
                 if ok:
                     return q, n, d, -1
     return None
+
+
+def _state_after(layers: list[Layer], plate: tuple) -> tuple:
+    """(origin, normal, t, volume below) of the last layer, or of the plate when there is none."""
+    if not layers:
+        return plate
+    last = layers[-1]
+    return last.origin, last.normal, last.t, last.extras["V_below"]
 
 
 def _steer_candidates(n0: np.ndarray) -> list[np.ndarray]:
