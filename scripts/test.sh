@@ -1,12 +1,7 @@
 #!/usr/bin/env bash
 # Install the project with its test extras into .venv and run the whole suite.
 # Fails on any failing test and on "no tests collected" (pytest exit code 5).
-set -euo pipefail
-cd "$(dirname "$0")/.."
-PY=${PYTHON:-python3.11}
-command -v "$PY" >/dev/null 2>&1 || PY=python3
-[ -x .venv/bin/python ] || "$PY" -m venv .venv
-.venv/bin/python -m pip install --quiet --upgrade pip
+source "$(dirname "$0")/_venv.sh"
 .venv/bin/python -m pip install --quiet -e '.[test]'
 set +e
 .venv/bin/python -m pytest -n 2 "$@"
