@@ -59,7 +59,7 @@ STEER_BACK = 6
 STEER_AFTER = 8
 #: steering stops being tried once the sequence stage has run this long (s): a clear failure
 #: soon beats a search that cannot end well
-STEER_SECONDS = 6.0
+STEER_SECONDS = 40.0
 #: only shortfalls up to this multiple of the per-layer tilt allowance are anticipated
 BACKTRACK_MAX_RATIO = 8.0
 
@@ -143,6 +143,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     # steering: target directions for a range of layers, tried when a thin feature blocks the plan
     hint: dict[int, np.ndarray] = {}
     hint_tries: dict[int, int] = {}
+    steer_base: dict[int, np.ndarray] = {}
     steer_deadline = STEER_SECONDS
     span_prev: float | None = None       # extent of the previous section (mm), bounds the tilt per layer
     full_step = True
@@ -344,7 +345,9 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 continue
             # a thin feature (a slot or ledge a parallel plane has to enter): steer the layers before it
             # towards slightly tilted directions, one candidate at a time, and re-plan from there
-            cand = _steer_candidates(n0)
+            # candidates around the direction the layer had when it was first blocked (not around an
+            # already steered one, which would make the search wander)
+            cand = _steer_candidates(steer_base.setdefault(i, n0.copy()))
             k_try = hint_tries.get(i, 0)
             if (i > 0 and k_try < len(cand) and backtracks < MAX_BACKTRACKS + len(cand)
                     and time.perf_counter() - t_start < steer_deadline):
@@ -464,9 +467,9 @@ def _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, step, cone_norm
                 return q, n, d, -1
     # then a ring of small tilts around the previous direction, on a coarser offset grid: a
     # slightly tilted plane can cross a thin feature that a parallel one has to enter
-    coarse = np.linspace(kmax, kmin, 48)
-    for frac in (0.5, 1.0):
-        for ang in np.linspace(0.0, 2 * np.pi, 12, endpoint=False):
+    coarse = np.linspace(kmax, kmin, 24)
+    for frac in (1.0,):
+        for ang in np.linspace(0.0, 2 * np.pi, 8, endpoint=False):
             a, b = frac * tan_step * math.cos(ang), frac * tan_step * math.sin(ang)
             for c in coarse:
                 q, n = plane_of(np.array([c, a, b]))

@@ -35,20 +35,19 @@ def test_column_plans_without_violation(plan_cache, name):
         assert r.returncode == 0, r.stdout + r.stderr
 
 
-def test_s_column_is_rejected_at_its_slit_with_the_facet_named(tmp_path):
-    """s_column.stl is not planned yet: its sweep flips its frame at z ≈ 22.1 and ≈ 47 mm, leaving thin
-    slits whose ceilings face straight down; the greedy sequence (with its bounded steering) cannot
-    cross them, and the planner must say so clearly, naming the facet. (Planes tilted by about 1° can
-    cross each slit: a deeper search is the open item of issue #2.)"""
-    from planner import errors
-    from planner.params import PlanParams
-    from planner.pipeline import plan_file
+def test_s_column_plans_without_violation(plan_cache):
+    """s_column.stl's sweep flips its frame at z ≈ 22.1 and ≈ 47 mm, leaving thin slits whose ceilings
+    face straight down; a plane parallel to the greedy's has to enter them, so the plan is steered
+    (directions ≈ 1–2° off) across them. The independent checks must find no violation."""
     mesh = shared_mesh("s_column.stl")
-    with pytest.raises(errors.InfeasibleSequence) as e:
-        plan_file(mesh, tmp_path / "o", PlanParams())
-    c = e.value.details["facet_centroid"]
-    assert (21.9 < c[2] < 22.5 or 46.8 < c[2] < 47.7) and e.value.details["worst_facet_overhang_deg"] > 80
-    assert "facing" in e.value.message and "tilt" in e.value.message
+    out = plan_cache(mesh)
+    res = plan_checks.check(mesh, out / "layers.json")
+    _assert_clean(res, 0.5 * res["doc"]["params"]["layer_thickness_max"])
+    vol = plan_checks.capped_volume(res["mesh"])
+    assert abs(res["volume_sum"] - vol) <= 0.005 * vol
+    if CHECKER.exists():
+        r = run_checker(mesh, out / "layers.json", support=True)
+        assert r.returncode == 0, r.stdout + r.stderr
 
 
 def test_bent_column_tilts_enough_and_vertical_plan_violates(plan_cache):
