@@ -126,6 +126,10 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     edge_len = float(np.median(part.edge_lengths))
     z = np.array([0.0, 0.0, 1.0])
     total_height = float(part.bounds[1, 2])
+
+    def height_fraction(point) -> float:
+        """Progress as the height reached, for the progress callback."""
+        return min(0.999, float(point[2]) / max(total_height, 1e-9))
     grid = part.meta.get("_grid") or FaceGrid.build(part)
     part.meta["_grid"] = grid
 
@@ -293,7 +297,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         for it in range(12):
             A, b = cuts.matrices()
             if final:
-                x = _final_plane(part, h, p0, n0, u, v, o, oh, A, b, bounds)
+                x = _final_plane(A, b, bounds)
             else:
                 res = linprog(objective, A_ub=A, b_ub=b, bounds=bounds, method="highs")
                 x = res.x if res.status == 0 else None
@@ -339,7 +343,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 del layers[i - back:]
                 p0, n0, t0, V0 = _state_after(layers, plate)
                 if progress is not None:
-                    progress(min(0.999, float(p0[2]) / max(total_height, 1e-9)),
+                    progress(height_fraction(p0),
                              f"layer {i}: needs {err.details['tilt_needed_deg']:.2f}° of tilt; re-planning from "
                              f"layer {i - back} to tilt earlier")
                 continue
@@ -359,7 +363,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 del layers[i - back:]
                 p0, n0, t0, V0 = _state_after(layers, plate)
                 if progress is not None:
-                    progress(min(0.999, float(p0[2]) / max(total_height, 1e-9)),
+                    progress(height_fraction(p0),
                              f"layer {i}: blocked by a thin feature; trying a steered direction "
                              f"({k_try + 1}/{len(cand)}) from layer {i - back}")
                 continue
@@ -389,7 +393,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                       overhang_worst_deg=worst, iterations=iters, extras={"V_below": V})
         layers.append(layer)
         if progress is not None:
-            frac = min(0.999, float(origin[2]) / max(total_height, 1e-9))
+            frac = height_fraction(origin)
             progress(frac, f"layer {i}: t={t:.4f} tilt={math.degrees(math.acos(np.clip(n[2], -1, 1))):.2f}° "
                            f"k=[{k.min():.3f}, {k.max():.3f}]")
         p0, n0, t0, V0 = origin, n, float(t), V
@@ -523,7 +527,7 @@ def _dedupe(normals: np.ndarray) -> np.ndarray:
     return np.unique(np.round(normals, 6), axis=0)
 
 
-def _final_plane(part, h, p0, n0, u, v, o, oh, A, b, bounds):
+def _final_plane(A, b, bounds):
     """The last layer: keep the direction as close to n0 as the cuts allow (any c)."""
     if len(A):
         # minimise |a| + |b| subject to the cone cuts (rows with c-coefficient 0)

@@ -21,28 +21,16 @@ def _assert_clean(res, top_tol):
     assert res["above_last"] <= top_tol, f"part reaches {res['above_last']} mm above the last plane"
 
 
-@pytest.mark.parametrize("name", ["bent_column.stl", "open_bent_column.stl"])
+# s_column.stl's sweep flips its frame at z ≈ 22.1 and ≈ 47 mm, leaving thin slits whose ceilings face
+# straight down; planes parallel to the greedy's would have to enter them, so its plan is steered
+# (directions ≈ 1–2° off) across them. The independent checks must find no violation on any of these.
+@pytest.mark.parametrize("name", ["bent_column.stl", "open_bent_column.stl", "s_column.stl"])
 def test_column_plans_without_violation(plan_cache, name):
     mesh = shared_mesh(name)
     out = plan_cache(mesh)
     res = plan_checks.check(mesh, out / "layers.json")
     kmax = res["doc"]["params"]["layer_thickness_max"]
     _assert_clean(res, 0.5 * kmax)
-    vol = plan_checks.capped_volume(res["mesh"])
-    assert abs(res["volume_sum"] - vol) <= 0.005 * vol
-    if CHECKER.exists():
-        r = run_checker(mesh, out / "layers.json", support=True)
-        assert r.returncode == 0, r.stdout + r.stderr
-
-
-def test_s_column_plans_without_violation(plan_cache):
-    """s_column.stl's sweep flips its frame at z ≈ 22.1 and ≈ 47 mm, leaving thin slits whose ceilings
-    face straight down; a plane parallel to the greedy's has to enter them, so the plan is steered
-    (directions ≈ 1–2° off) across them. The independent checks must find no violation."""
-    mesh = shared_mesh("s_column.stl")
-    out = plan_cache(mesh)
-    res = plan_checks.check(mesh, out / "layers.json")
-    _assert_clean(res, 0.5 * res["doc"]["params"]["layer_thickness_max"])
     vol = plan_checks.capped_volume(res["mesh"])
     assert abs(res["volume_sum"] - vol) <= 0.005 * vol
     if CHECKER.exists():
