@@ -12,8 +12,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import shapely
+from shapely.geometry.polygon import orient
 
 from .constants import SCHEMA_INTAKE, SCHEMA_LAYERS, SCHEMA_SKELETON
+from .frames import plane_frame
 from .intake import Intake
 from .params import PlanParams
 from .sequence import Layer
@@ -43,11 +46,30 @@ def skeleton_doc(sk: Skeleton) -> dict:
                                "D(0) on the plate, D(1) at the last layer"}
 
 
-def layers_doc(intake: Intake, params: PlanParams, layers: list[Layer]) -> dict:
+def geometry_3d(geom, origin, normal) -> list[dict]:
+    """A 2-D shapely (multi)polygon of a layer's plane frame as spec §3b loops in 3-D
+    (outer counter-clockwise, holes clockwise seen from +normal, first point not repeated)."""
+    if geom is None or geom.is_empty:
+        return []
+    u, v = plane_frame(normal)
+    o = np.asarray(origin, float)
+    out = []
+    for poly in shapely.get_parts(geom):
+        if poly.geom_type != "Polygon" or poly.area <= 0:
+            continue
+        poly = orient(poly, 1.0)
+        lift = lambda ring: _r(o + np.asarray(ring.coords)[:-1, :1] * u + np.asarray(ring.coords)[:-1, 1:2] * v)
+        out.append({"outer": lift(poly.exterior), "holes": [lift(h) for h in poly.interiors]})
+    return out
+
+
+def layers_doc(intake: Intake, params: PlanParams, layers: list[Layer], materials: list | None = None) -> dict:
+    """``materials[i]``: M(S) of layer i as a 2-D shapely geometry (None: solid, M = R)."""
     part = intake.part
     out = []
-    for L in layers:
+    for j, L in enumerate(layers):
         region = [{"outer": _r(p["outer"]), "holes": [_r(h) for h in p["holes"]]} for p in L.region_3d()]
+        material = region if materials is None or materials[j] is None else geometry_3d(materials[j], L.origin, L.normal)
         out.append({
             "index": L.index,
             "t": round(L.t, 9),
@@ -55,7 +77,7 @@ def layers_doc(intake: Intake, params: PlanParams, layers: list[Layer]) -> dict:
             "normal": np.round(L.normal, 12).tolist(),
             "thickness": {"min": round(L.k_min, 7), "max": round(L.k_max, 7)},
             "region": region,
-            "material": region,           # no hollowing yet: M(S) = R(S)
+            "material": material,
             "volume": round(L.volume, 6),
         })
     return {

@@ -7,6 +7,7 @@ process's peak memory are recorded in the report.
 from __future__ import annotations
 
 import math
+import os
 import resource
 import time
 from dataclasses import dataclass
@@ -17,6 +18,16 @@ import numpy as np
 
 from . import artefacts
 from .constants import SCHEMA_REPORT
+from .errors import PlanError
+from .gcode import write_gcode
+from .hollow import HollowResult, hollow_layers
+from .machine_config import MachineConfig
+from .self_check import check_toolpath, verify_hollow
+from .previews import render_previews
+from .hollow import APEX_AREA
+from .toolpath import filament_mass, plan_toolpath, print_time
+from .toolpath_io import write_toolpath
+from .ur5_program import build_ur5_program, write_ur5_program
 from .intake import Intake, intake_file
 from .params import PlanParams
 from .sequence import Layer, plan_sequence
@@ -24,7 +35,7 @@ from .skeleton import Skeleton, extract_skeleton
 from .verify import verify_layers
 
 StageProgress = Callable[[str, float, str], None]
-STAGES = ("intake", "skeleton", "sequence", "verify", "artefacts")
+STAGES = ("intake", "skeleton", "sequence", "verify", "hollow", "toolpath", "programs", "previews")
 
 
 @dataclass
@@ -32,6 +43,7 @@ class PlanResult:
     intake: Intake
     skeleton: Skeleton
     layers: list[Layer]
+    hollow: HollowResult
     report: dict
     files: dict[str, Path]
 
@@ -41,11 +53,19 @@ def _peak_mb() -> float:
 
 
 def plan_file(mesh_path: str | Path, out_dir: str | Path, params: Optional[PlanParams] = None,
-              progress: Optional[StageProgress] = None) -> PlanResult:
+              progress: Optional[StageProgress] = None, machine: Optional[MachineConfig] = None) -> PlanResult:
+    """Plan a mesh file and write every artefact into ``out_dir``.
+
+    On a planning error (bad input, infeasible sequence, failed preflight) ``report.json`` is
+    still written, with ``ok: false`` and the error, before the error is raised.
+    """
     params = params or PlanParams()
+    machine = machine or MachineConfig()
     out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
     say = progress or (lambda stage, frac, msg: None)
     timings: dict[str, dict] = {}
+    files: dict[str, Path] = {}
 
     def stage(name):
         t = time.perf_counter()
@@ -56,36 +76,84 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: Optional[PlanP
         timings[name] = {"seconds": round(time.perf_counter() - t0, 4), "peak_rss_mb": round(_peak_mb(), 1)}
         say(name, 1.0, msg)
 
-    t = stage("intake")
-    intake = intake_file(str(mesh_path), params)
-    done("intake", t, f"{intake.report['faces']} faces, volume {intake.report['volume']:.1f} mm³"
-                      + ("; " + "; ".join(intake.warnings) if intake.warnings else ""))
+    try:
+        t = stage("intake")
+        intake = intake_file(str(mesh_path), params)
+        done("intake", t, f"{intake.report['faces']} faces, volume {intake.report['volume']:.1f} mm³"
+                          + ("; " + "; ".join(intake.warnings) if intake.warnings else ""))
+        files["intake"] = _write(out, "intake", artefacts.intake_doc(intake))
 
-    t = stage("skeleton")
-    sk = extract_skeleton(intake.part, samples=params.skeleton_samples, seed=params.seed)
-    done("skeleton", t, f"single branch, length {sk.length:.1f} mm")
+        t = stage("skeleton")
+        sk = extract_skeleton(intake.part, samples=params.skeleton_samples, seed=params.seed)
+        done("skeleton", t, f"single branch, length {sk.length:.1f} mm")
 
-    t = stage("sequence")
-    seq = plan_sequence(intake.part, sk, params, progress=lambda f, m: say("sequence", f, m))
-    layers = seq.layers
-    sk = _normalise_t(sk, layers)
-    done("sequence", t, f"{len(layers)} layers")
+        t = stage("sequence")
+        seq = plan_sequence(intake.part, sk, params, progress=lambda f, m: say("sequence", f, m))
+        layers = seq.layers
+        sk = _normalise_t(sk, layers)
+        done("sequence", t, f"{len(layers)} layers")
+        files["skeleton"] = _write(out, "skeleton", artefacts.skeleton_doc(sk))
 
-    t = stage("verify")
-    check = verify_layers(intake.part, layers, params)
-    done("verify", t, "no violation")
+        t = stage("verify")
+        check = verify_layers(intake.part, layers, params)
+        done("verify", t, "no violation")
 
-    t = stage("artefacts")
-    out.mkdir(parents=True, exist_ok=True)
-    files = {name: out / f"{name}.json" for name in ("intake", "skeleton", "layers", "report")}
-    artefacts.write_json(files["intake"], artefacts.intake_doc(intake))
-    artefacts.write_json(files["skeleton"], artefacts.skeleton_doc(sk))
-    artefacts.write_json(files["layers"], artefacts.layers_doc(intake, params, layers))
-    report = build_report(intake, sk, layers, params, seq.stats, check, timings)
-    timings["artefacts"] = {"seconds": round(time.perf_counter() - t, 4), "peak_rss_mb": round(_peak_mb(), 1)}
-    artefacts.write_json(files["report"], report)
+        t = stage("hollow")
+        hol = hollow_layers(intake.part, layers, params)
+        hcheck = verify_hollow(layers, hol, params)
+        done("hollow", t, f"{params.hollow_mode}: {100 * hcheck['hollow_volume'] / intake.part.volume:.1f} % hollow, "
+                          f"floor {hol.floor_layers}, roof {hol.roof_layers} layers")
+        layers_doc = artefacts.layers_doc(intake, params, layers, [h.material for h in hol.layers])
+        files["layers"] = _write(out, "layers", layers_doc)
+
+        t = stage("toolpath")
+        tp = plan_toolpath(layers, [h.material for h in hol.layers], params,
+                           progress=lambda f, m: say("toolpath", f, m))
+        tcheck = check_toolpath(tp, layers, hol, params)
+        files["toolpath"] = write_toolpath(tp, out)
+        done("toolpath", t, f"{len(tp)} moves, {tp.meta['loops']} loops, filament {tp.e.sum() / 1000:.2f} m")
+
+        t = stage("programs")
+        programs: dict = {}
+        if "gcode" in machine.programs:
+            files["gcode"] = out / "program.gcode"
+            programs["gcode"] = write_gcode_atomic(tp, machine, params, files["gcode"])
+        if "ur5" in machine.programs:
+            prog = build_ur5_program(tp, layers, intake.part, machine)
+            files["ur5_program"] = write_ur5_program(prog, out)
+            programs["ur5"] = prog.checks
+        done("programs", t, ", ".join(programs) or "none")
+
+        t = stage("previews")
+        files.update({f"preview_{k}": v for k, v in render_previews(layers_doc, out, toolpath=tp).items()})
+        done("previews", t, "3 images")
+    except PlanError as exc:
+        _write(out, "report", {"schema": SCHEMA_REPORT, "ok": False, "error": exc.to_dict(), "timings": timings,
+                               "files": {k: v.name for k, v in files.items()}})
+        raise
+
+    report = build_report(intake, sk, layers, params, seq.stats, check, timings, hol=hol, hcheck=hcheck,
+                          tp=tp, tcheck=tcheck, programs=programs, files=files)
+    files["report"] = _write(out, "report", report)
     say("artefacts", 1.0, f"written to {out}")
-    return PlanResult(intake, sk, layers, report, files)
+    return PlanResult(intake, sk, layers, hol, report, files)
+
+
+def _write(out: Path, name: str, doc: dict) -> Path:
+    path = out / f"{name}.json"
+    artefacts.write_json(path, doc)
+    return path
+
+
+def write_gcode_atomic(tp, machine: MachineConfig, params: PlanParams, path: Path) -> dict:
+    tmp = path.with_name(f".{path.name}.tmp")
+    try:
+        st = write_gcode(tp, machine.ac.build(), params, tmp)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+    return st.to_dict()
 
 
 def _normalise_t(sk: Skeleton, layers: list[Layer]) -> Skeleton:
@@ -105,16 +173,23 @@ def _normalise_t(sk: Skeleton, layers: list[Layer]) -> Skeleton:
     return Skeleton(points=pts, t=tt, length=sk.length * t_last, tck=sk.tck, info=info)
 
 
-def build_report(intake, sk, layers, params, seq_stats, check, timings) -> dict:
+def build_report(intake, sk, layers, params, seq_stats, check, timings, *, hol, hcheck, tp, tcheck,
+                 programs, files) -> dict:
     tilt = [math.degrees(math.acos(float(np.clip(L.normal[2], -1, 1)))) for L in layers]
     kmins = [L.k_min for L in layers]
     kmaxs = [L.k_max for L in layers]
+    solid = intake.part.volume
+    printed = hcheck["printed_volume"]
+    e_total = float(tp.e.sum())
+    hl = hcheck["per_layer"]
+    tl = tcheck["per_layer"]
+    warnings = list(intake.warnings) + tcheck.get("warnings", [])
     return {
         "schema": SCHEMA_REPORT,
         "ok": True,
-        "mesh": {"sha256": intake.sha256, "faces": intake.report["faces"], "volume": intake.part.volume,
+        "mesh": {"sha256": intake.sha256, "faces": intake.report["faces"], "volume": solid,
                  "open": intake.report["open"]},
-        "warnings": intake.warnings,
+        "warnings": warnings,
         "repairs": intake.report["repairs"],
         "skeleton": {"length": sk.length, "iterations": sk.info.get("iterations")},
         "sequence": {
@@ -127,13 +202,28 @@ def build_report(intake, sk, layers, params, seq_stats, check, timings) -> dict:
             "lp_solves": seq_stats.get("lp_solves"),
             "backtracks": seq_stats.get("backtracks", 0),
         },
-        "volumes": {"solid": intake.part.volume, "layers_sum": check["volume_sum"],
-                    "relative_error": check["volume_rel_error"],
-                    "printed": check["volume_sum"], "hollow": 0.0, "material_saved": 0.0,
-                    "note": "hollowing is not computed yet: the printed volume is the solid volume"},
-        "verification": check,
+        "hollowing": {"mode": hol.mode, "closed": hol.closed, "floor_layers": hol.floor_layers,
+                      "roof_layers": hol.roof_layers, "apex_area_fraction": APEX_AREA, **hol.stats},
+        "volumes": {"solid": solid, "layers_sum": check["volume_sum"], "relative_error": check["volume_rel_error"],
+                    "hollow": hcheck["hollow_volume"], "printed": printed,
+                    "material_saved": hcheck["hollow_volume"] / solid if solid > 0 else 0.0,
+                    "deposited_beads": tcheck["deposited_volume"],
+                    "deposited_rel_error": tcheck["deposited_rel_error"]},
+        "material": {"filament_length_mm": e_total,
+                     "filament_mass_g": filament_mass(e_total, params.filament_diameter),
+                     "density_g_cm3": 1.24, "note": "mass for PLA; the solid print would need "
+                     f"{filament_mass(e_total * solid / max(printed, 1e-9), params.filament_diameter):.1f} g"},
+        "time": {"estimated_print_s": print_time(tp), "note": "move lengths over feeds, no acceleration"},
+        "toolpath": {"moves": len(tp), **{k: v for k, v in tp.meta.items() if isinstance(v, (int, float, str))}},
+        "programs": programs,
+        "verification": {"sequence": check, "hollow": {k: v for k, v in hcheck.items() if k != "per_layer"},
+                         "toolpath": {k: v for k, v in tcheck.items() if k != "per_layer"}},
         "timings": timings,
+        "files": {k: v.name for k, v in files.items()},
         "per_layer": [{"index": L.index, "t": L.t, "tilt_deg": tilt[j], "k_min": L.k_min, "k_max": L.k_max,
-                       "volume": L.volume, "in_cone": L.cone_ok, "overhang_beyond_alpha_deg": L.overhang_worst_deg}
+                       "volume": L.volume, "in_cone": L.cone_ok, "overhang_beyond_alpha_deg": L.overhang_worst_deg,
+                       "supported": hl[j]["supported"], "support_overlap": hl[j]["support_overlap"],
+                       "hollow_volume": hl[j]["hollow_volume"], "offset": hl[j]["offset"], "solid": hl[j]["solid"],
+                       "r": hl[j]["r"], "moves": tl[j]["moves"], "bead_area_ratio": tl[j]["bead_area_ratio"]}
                       for j, L in enumerate(layers)],
     }

@@ -1,0 +1,294 @@
+"""Support-free hollowing (paper §2.3, §4.3; spec §2): split each layer's region R(S) into
+material M(S) and hollow H(S), top-down, so that every layer rests on the one below.
+
+Frames: every polygon here is 2-D in its own layer's plane frame (:func:`planner.frames.plane_frame`
+at the layer's origin), millimetres.
+
+Support rule (Eq. 10–11). Γ(S) is M(S) projected along −n(S) onto the plane of the layer
+below S0; Γ_r(S) is Γ(S) shrunk by r = min_{p∈S} k_p·sin α. S is supported when
+Γ_r(S) ∩ H(S0) = ∅. The rule is applied with one named allowance, the dome's apex: a
+hollow piece under Γ_r(S) is accepted when its area is below ``APEX_AREA`` of Γ_r(S) *and*
+no disc of radius r fits in it (every point of it is within r of material of S0, so S
+bridges it by the same self-support the relaxation r stands for). Without it a hollow under
+a solid roof could never start; with it the hollow grows by r per layer going down, which
+is the self-supporting dome of spec §2.
+
+Modes:
+- ``paper``   H(S0) = R(S0) offset inwards by one distance l0 (Eq. 12: the smallest l0 in
+              [l_L, l_U] that keeps the layer above supported, found by bisection; l_U is
+              the largest inscribed radius, beyond it the offset is empty and the layer solid).
+- ``maximal`` H(S0) = offset(R(S0), −l_L) − Γ_r(S), united with the paper hollow computed
+              against the same Γ_r(S) (which carries the apex), so it never hollows less.
+- ``solid``   H = ∅.
+Closed meshes keep a solid floor and roof of at least ``shell_thickness`` (accumulated
+minimum layer thickness); open meshes have no roof.
+
+Printability: material narrower than a bead (w1 = R0) cannot be filled by contour-parallel
+loops, so thin strands of M are widened to one bead (this only adds material, so support is
+kept), and the hollow is what is left.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import shapely
+from shapely import affinity
+from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry.base import BaseGeometry
+
+from .errors import ParameterError
+from .frames import plane_frame
+from .params import PlanParams
+from .part import Part
+from .sequence import Layer
+
+#: the apex allowance: overlap area below this fraction of Γ_r(S) (check_plan allows 1e-3)
+APEX_AREA = 2e-4
+#: resolution of the bisection on the offset l0 (mm)
+OFFSET_RESOLUTION = 2e-3
+#: pieces of hollow or material smaller than this (mm²) are dropped as numerical dust
+DUST_AREA = 1e-4
+#: segments per quarter circle in polygon offsets
+QUAD_SEGS = 4
+
+EMPTY = Polygon()
+
+
+@dataclass
+class HollowLayer:
+    """Hollowing of one layer (2-D, the layer's plane frame).
+
+    region   : R(S)
+    material : M(S), what is printed
+    hollow   : H(S) = R(S) − M(S)
+    offset   : l0 of the paper mode (mm), None where the layer is solid
+    r        : relaxation r = k_min·sin α of this layer (mm)
+    solid    : why the layer is solid ("floor", "roof", "mode", "unsupported", "") — "" when hollow
+    support_overlap : area (mm²) of Γ_r(layer above) ∩ H(S) (0, or within the apex allowance)
+    """
+
+    region: BaseGeometry
+    material: BaseGeometry
+    hollow: BaseGeometry
+    offset: float | None
+    r: float
+    solid: str = ""
+    support_overlap: float = 0.0
+    extras: dict = field(default_factory=dict)
+
+
+@dataclass
+class HollowResult:
+    layers: list[HollowLayer]
+    mode: str
+    closed: bool
+    floor_layers: int
+    roof_layers: int
+    stats: dict
+
+
+def layer_region(L: Layer) -> BaseGeometry:
+    """R(S) as one valid shapely geometry in the layer's frame."""
+    polys = [p.to_shapely() for p in L.polygons]
+    g = shapely.union_all([shapely.make_valid(p) for p in polys]) if polys else EMPTY
+    return _polygonal(g)
+
+
+def _polygonal(g: BaseGeometry) -> BaseGeometry:
+    """Keep only the areal part of a geometry (Booleans may leave lines and points)."""
+    if g.is_empty:
+        return EMPTY
+    if isinstance(g, (Polygon, MultiPolygon)):
+        return g
+    parts = [p for p in shapely.get_parts(g) if isinstance(p, (Polygon, MultiPolygon))]
+    return shapely.union_all(parts) if parts else EMPTY
+
+
+def _drop_dust(g: BaseGeometry, min_area: float = DUST_AREA) -> BaseGeometry:
+    g = _polygonal(g)
+    if g.is_empty:
+        return EMPTY
+    parts = [p for p in shapely.get_parts(g) if p.area > min_area]
+    if not parts:
+        return EMPTY
+    return parts[0] if len(parts) == 1 else MultiPolygon(parts)
+
+
+def projection_affine(upper: Layer, lower_origin, lower_normal) -> list[float]:
+    """Affine map (shapely order [a, b, d, e, xoff, yoff]) taking 2-D points of ``upper``'s
+    frame to 2-D points of the lower plane's frame, projecting along −n(upper)."""
+    n = upper.normal
+    u1, v1 = plane_frame(n)
+    o1 = upper.origin
+    n0 = np.asarray(lower_normal, float)
+    o0 = np.asarray(lower_origin, float)
+    u0, v0 = plane_frame(n0)
+    denom = float(n @ n0)
+    # x3 = o1 + U1 p ; x' = x3 - ((x3 - o0)·n0 / (n·n0)) n ; q = U0ᵀ (x' - o0)
+    P = np.eye(3) - np.outer(n, n0) / denom           # x' - o0 = P (x3 - o0)
+    U1 = np.column_stack([u1, v1])
+    U0 = np.vstack([u0, v0])
+    A = U0 @ P @ U1
+    b = U0 @ P @ (o1 - o0)
+    return [A[0, 0], A[0, 1], A[1, 0], A[1, 1], b[0], b[1]]
+
+
+def gamma_r(upper: Layer, material: BaseGeometry, r: float, lower_origin, lower_normal) -> BaseGeometry:
+    """Γ_r(S): M(S) projected along −n onto the lower plane, shrunk by r (lower frame)."""
+    if material.is_empty:
+        return EMPTY
+    g = affinity.affine_transform(material, projection_affine(upper, lower_origin, lower_normal))
+    return _polygonal(g.buffer(-r, quad_segs=QUAD_SEGS)) if r > 0 else g
+
+
+def overlap_ok(hollow: BaseGeometry, gam: BaseGeometry, r: float) -> tuple[bool, float]:
+    """Eq. 10 with the apex allowance: (supported?, overlap area mm²)."""
+    if hollow.is_empty or gam.is_empty:
+        return True, 0.0
+    ov = _polygonal(hollow.intersection(gam))
+    a = ov.area
+    if a <= 1e-12:
+        return True, 0.0
+    ok = a <= APEX_AREA * gam.area and ov.buffer(-r, quad_segs=QUAD_SEGS).is_empty
+    return ok, a
+
+
+def inradius(region: BaseGeometry) -> float:
+    """Largest inscribed radius over the region's polygons (mm): the offset beyond which the
+    uniform hollow is empty (the paper's l_U, Eq. 3, in its least conservative form)."""
+    best = 0.0
+    for p in shapely.get_parts(region):
+        if p.area <= 0:
+            continue
+        c = shapely.maximum_inscribed_circle(p, max(OFFSET_RESOLUTION, 1e-3 * math.sqrt(p.area)))
+        best = max(best, c.length)
+    return best
+
+
+def paper_offset(region: BaseGeometry, gam: BaseGeometry, r: float, l_low: float, l_up: float
+                 ) -> tuple[float | None, BaseGeometry]:
+    """Eq. 12: the smallest l0 ∈ [l_L, l_U] with the layer above supported (bisection).
+
+    Returns (l0, hollow) or (None, EMPTY) when no such l0 leaves a hollow.
+    """
+    if l_up <= l_low:
+        return None, EMPTY
+
+    def hollow_at(l: float) -> BaseGeometry:
+        return _drop_dust(region.buffer(-l, quad_segs=QUAD_SEGS))
+
+    h = hollow_at(l_low)
+    if h.is_empty:
+        return None, EMPTY
+    if overlap_ok(h, gam, r)[0]:
+        return l_low, h
+    lo, hi = l_low, l_up                  # lo fails; hi gives an empty hollow (supported)
+    while hi - lo > OFFSET_RESOLUTION:
+        mid = 0.5 * (lo + hi)
+        hm = hollow_at(mid)
+        if hm.is_empty or overlap_ok(hm, gam, r)[0]:
+            hi = mid
+        else:
+            lo = mid
+    h = hollow_at(hi)
+    return (hi, h) if not h.is_empty else (None, EMPTY)
+
+
+def printable(region: BaseGeometry, material: BaseGeometry, bead: float) -> BaseGeometry:
+    """Widen material strands narrower than one bead to a bead (inside the region)."""
+    if material.is_empty:
+        return material
+    half = 0.5 * bead
+    core = material.buffer(-half * 0.999, quad_segs=QUAD_SEGS).buffer(half * 0.999, quad_segs=QUAD_SEGS)
+    thin = _drop_dust(material.difference(core), DUST_AREA)
+    if thin.is_empty:
+        return material
+    grown = thin.buffer(half, quad_segs=QUAD_SEGS).intersection(region)
+    return _polygonal(material.union(grown))
+
+
+def shell_counts(layers: list[Layer], shell: float, closed: bool) -> tuple[int, int]:
+    """Number of solid floor and roof layers: the fewest whose minimum thicknesses add up to
+    ``shell`` (mm). An open mesh has no roof."""
+    k = np.array([L.k_min for L in layers])
+    csum = np.cumsum(k)
+    floor = int(np.searchsorted(csum, shell - 1e-9) + 1)
+    roof = int(np.searchsorted(np.cumsum(k[::-1]), shell - 1e-9) + 1) if closed else 0
+    return min(floor, len(layers)), min(roof, len(layers))
+
+
+def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> HollowResult:
+    """Top-down support-free hollowing of a layer sequence (see the module docstring)."""
+    mode = params.hollow_mode
+    closed = not bool(part.virtual.any())
+    sin_a = math.sin(math.radians(params.overhang_angle))
+    bead = params.nozzle_diameter
+    l_low = params.l_low
+    n = len(layers)
+    regions = [layer_region(L) for L in layers]
+    floor, roof = shell_counts(layers, params.shell_thickness, closed)
+    if mode != "solid" and floor + roof >= n:
+        height = float(sum(L.k_min for L in layers))
+        raise ParameterError(
+            f"shell_thickness {params.shell_thickness:g} mm leaves no room for a hollow: floor and roof "
+            f"need {floor} + {roof} layers of the {n} (the part is at least {height:.2f} mm thick along "
+            f"its build directions); use a thinner shell or hollow_mode=solid",
+            field="shell_thickness")
+    out: list[HollowLayer | None] = [None] * n
+    gam = EMPTY              # Γ_r of the layer above, in the current layer's frame
+    r_up = 0.0               # the relaxation r of the layer above (that Γ_r was shrunk by)
+    stats = {"bisections": 0, "widened_layers": 0, "unsupported_solid": 0}
+    for i in range(n - 1, -1, -1):
+        L, R = layers[i], regions[i]
+        r = max(0.0, L.k_min * sin_a)
+        solid = ""
+        if mode == "solid":
+            solid = "mode"
+        elif i < floor:
+            solid = "floor"
+        elif i >= n - roof:
+            solid = "roof"
+        offset = None
+        H = EMPTY
+        if not solid:
+            l_up = inradius(R)
+            offset, H = paper_offset(R, gam, r_up, l_low, l_up)
+            stats["bisections"] += 1
+            if mode == "maximal":
+                A = _drop_dust(R.buffer(-l_low, quad_segs=QUAD_SEGS).difference(gam) if not gam.is_empty
+                               else R.buffer(-l_low, quad_segs=QUAD_SEGS))
+                H = _drop_dust(A.union(H)) if not H.is_empty else A
+            if H.is_empty:
+                solid = "unsupported"
+                stats["unsupported_solid"] += 1
+        M = R if H.is_empty else _polygonal(R.difference(H))
+        if not H.is_empty:
+            M2 = printable(R, M, bead)
+            if M2 is not M:
+                stats["widened_layers"] += 1
+                M = M2
+                H = _drop_dust(R.difference(M))
+        ok, ov = overlap_ok(H, gam, r_up)
+        out[i] = HollowLayer(region=R, material=M, hollow=H, offset=offset, r=r, solid=solid,
+                             support_overlap=ov, extras={"supported": ok})
+        if i > 0:
+            below = layers[i - 1]
+            gam = gamma_r(L, M, r, below.origin, below.normal)
+            r_up = r
+    res = [h for h in out if h is not None]
+    return HollowResult(layers=res, mode=mode, closed=closed, floor_layers=floor,
+                        roof_layers=roof, stats=stats)
+
+
+def hollow_volume(layer: Layer, prev_origin, prev_normal, hollow: BaseGeometry) -> float:
+    """Volume (mm³) of the hollow prism of one layer: ∫_H k dA, exact because k is linear."""
+    if hollow.is_empty:
+        return 0.0
+    c = hollow.centroid
+    u, v = plane_frame(layer.normal)
+    x = layer.origin + c.x * u + c.y * v
+    n0 = np.asarray(prev_normal, float)
+    k = float((x - np.asarray(prev_origin, float)) @ n0) / float(layer.normal @ n0)
+    return hollow.area * k

@@ -1,0 +1,110 @@
+"""Machine settings for the programs a plan produces: the A/C table-table machine for G-code
+and the UR5 cell (calibration, nozzle collision model). One pydantic model, ``MachineConfig``,
+read from JSON (``hollowprint plan --machine FILE``) or given by the service.
+
+Units: millimetres; angles in degrees except UR rotation vectors and joint values, which
+follow Universal Robots' convention (radians).
+"""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any, Literal, Optional
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from .errors import ParameterError
+
+Vec3 = tuple[float, float, float]
+Pose6 = tuple[float, float, float, float, float, float]
+
+
+class AcMachineConfig(BaseModel):
+    """Table-table A/C machine (see :mod:`planner.machine_ac` for the kinematic model)."""
+
+    model_config = ConfigDict(extra="forbid")
+    name: str = "ac-table-table"
+    a_center: Vec3 = Field((0.0, 0.0, 0.0), description="a point on the A axis, machine frame, mm")
+    c_center: Vec3 = Field((0.0, 0.0, 0.0), description="a point on the C axis at A = 0, machine frame, mm")
+    plate_origin: Vec3 = Field((0.0, 0.0, 0.0), description="machine position of the plate origin at A = C = 0, mm")
+    a_limits: tuple[float, float] = Field((-120.0, 120.0), description="degrees")
+    c_limits: Optional[tuple[float, float]] = Field(None, description="degrees; None: continuous")
+
+    def build(self):
+        from .machine_ac import AcMachine
+        return AcMachine(name=self.name, a_center=self.a_center, c_center=self.c_center,
+                         plate_origin=self.plate_origin, a_limits=self.a_limits, c_limits=self.c_limits)
+
+
+class NozzleModel(BaseModel):
+    """Collision model of the print head: a cone from the tip along the nozzle axis, then a
+    cylinder (heater block, hot end, carriage) above it."""
+
+    model_config = ConfigDict(extra="forbid")
+    cone_half_angle: float = Field(30.0, gt=0, lt=89, description="degrees")
+    cone_height: float = Field(6.0, gt=0, description="mm")
+    cylinder_radius: float = Field(12.0, gt=0, description="mm")
+    cylinder_height: float = Field(50.0, gt=0, description="mm")
+
+    @model_validator(mode="after")
+    def _cone_fits(self) -> "NozzleModel":
+        if self.cone_height * math.tan(math.radians(self.cone_half_angle)) > self.cylinder_radius + 1e-9:
+            raise ValueError("the nozzle cone is wider than the cylinder above it")
+        return self
+
+
+class Ur5Calibration(BaseModel):
+    """Where the plate and the nozzle are in the UR5's base frame.
+
+    Poses are [x, y, z, rx, ry, rz]: position in mm, rotation vector in radians (UR's
+    axis-angle convention). ``mount``:
+    - ``nozzle_on_robot`` the robot carries the nozzle (tool offset = nozzle tip in the flange
+      frame, TCP z axis along the flow, i.e. −n); the plate is fixed at ``plate_pose``;
+    - ``part_on_robot`` the robot carries the plate (tool offset = plate frame in the flange
+      frame) past a fixed nozzle at ``nozzle_pose`` (its z axis along the flow).
+    """
+
+    model_config = ConfigDict(extra="forbid")
+    mount: Literal["nozzle_on_robot", "part_on_robot"] = "nozzle_on_robot"
+    plate_pose: Pose6 = Field((0.0, -400.0, 0.0, 0.0, 0.0, 0.0), description="plate frame in the base frame")
+    tool_offset: Pose6 = Field((0.0, 0.0, 120.0, 0.0, 0.0, 0.0), description="TCP (nozzle tip or plate) in the flange frame")
+    nozzle_pose: Pose6 = Field((0.0, -400.0, 150.0, math.pi, 0.0, 0.0),
+                               description="fixed nozzle tip in the base frame (part_on_robot only)")
+    q_start: tuple[float, float, float, float, float, float] = Field(
+        (-math.pi / 2, -math.pi / 2, math.pi / 2, -math.pi / 2, -math.pi / 2, 0.0),
+        description="joint values the program starts from, rad")
+    joint_limits: Optional[list[tuple[float, float]]] = Field(None, description="per joint [lo, hi] rad; default ±2π")
+    min_wrist: float = Field(0.05, ge=0, lt=1, description="smallest |sin q5| allowed")
+    min_elbow: float = Field(0.05, ge=0, lt=1, description="smallest |sin q3| allowed")
+    min_shoulder_mm: float = Field(20.0, ge=0, description="smallest distance of the wrist from the base axis, mm")
+    max_joint_step: float = Field(0.5, gt=0, description="largest joint change between waypoints, rad")
+    max_tcp_speed: float = Field(250.0, gt=0, description="mm/s; faster moves fail the preflight")
+
+
+class MachineConfig(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    ac: AcMachineConfig = AcMachineConfig()
+    ur5: Ur5Calibration = Ur5Calibration()
+    nozzle: NozzleModel = NozzleModel()
+    programs: tuple[Literal["gcode", "ur5"], ...] = Field(("gcode", "ur5"), description="programs to write")
+
+    @classmethod
+    def from_mapping(cls, values: dict[str, Any]) -> "MachineConfig":
+        try:
+            return cls.model_validate(values)
+        except ValidationError as exc:
+            parts = ["{}: {}".format(".".join(str(p) for p in e["loc"]) or "(model)", e["msg"]) for e in exc.errors()]
+            raise ParameterError("invalid machine configuration: " + "; ".join(parts)) from None
+
+    @classmethod
+    def from_file(cls, path: str | Path | None) -> "MachineConfig":
+        if path is None:
+            return cls()
+        try:
+            data = json.loads(Path(path).read_text())
+        except (OSError, ValueError) as exc:
+            raise ParameterError(f"cannot read machine configuration {path}: {exc}") from None
+        if not isinstance(data, dict):
+            raise ParameterError("the machine configuration must be a JSON object")
+        return cls.from_mapping(data)

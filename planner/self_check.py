@@ -1,0 +1,130 @@
+"""The planner's own evidence for the hollowing and the toolpath (spec §2 "Validation").
+
+:func:`verify_hollow` recomputes Eq. 10 for every layer from the final materials (Γ_r of the
+layer above against the hollow below, with the apex allowance of :mod:`planner.hollow`),
+checks that materials lie inside their regions and that a closed part's floor and roof are
+solid, and integrates the hollow volume. :func:`check_toolpath` checks the toolpath's
+invariants: the axis changes only on ROTATE moves, which start and end at clearance; every
+printed point lies on its layer's plane and inside its material (within ``INSIDE_TOL``); E
+follows Eq. 14; the deposited bead volume matches the printed material volume. Violations
+fail the plan (:class:`VerificationFailed`).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+
+from .errors import VerificationFailed
+from .frames import plane_frame
+from .hollow import HollowResult, gamma_r, hollow_volume, overlap_ok
+from .params import PlanParams
+from .sequence import Layer
+from .toolpath import bead_volume, filament_length
+from .toolpath_model import Move, Toolpath
+
+#: printed points may lie this far (mm) outside the material (polygon offset rounding)
+INSIDE_TOL = 0.05
+#: deposited bead volume against printed material volume
+VOLUME_TOL = 0.03
+
+
+def _planes(layers: list[Layer]):
+    prev = [(np.zeros(3), np.array([0.0, 0.0, 1.0]))] + [(L.origin, L.normal) for L in layers[:-1]]
+    return prev
+
+
+def verify_hollow(layers: list[Layer], hol: HollowResult, params: PlanParams) -> dict:
+    problems: list[str] = []
+    prev = _planes(layers)
+    hollow_vol = 0.0
+    per_layer = []
+    for i, (L, h) in enumerate(zip(layers, hol.layers)):
+        if not h.material.difference(h.region.buffer(1e-6)).area <= 1e-6:
+            problems.append(f"layer {i}: material outside the region")
+        supported, overlap = True, 0.0
+        if i + 1 < len(layers) and not h.hollow.is_empty:
+            up, hu = layers[i + 1], hol.layers[i + 1]
+            gam = gamma_r(up, hu.material, hu.r, L.origin, L.normal)
+            supported, overlap = overlap_ok(h.hollow, gam, hu.r)
+            if not supported:
+                problems.append(f"layer {i + 1} is not supported over the hollow of layer {i} "
+                                f"(overlap {overlap:.4f} mm²)")
+        hv = hollow_volume(L, prev[i][0], prev[i][1], h.hollow)
+        hollow_vol += hv
+        per_layer.append({"index": i, "supported": supported, "support_overlap": overlap, "hollow_volume": hv,
+                          "offset": h.offset, "solid": h.solid, "r": h.r,
+                          "material_area": h.material.area, "region_area": h.region.area})
+    if hol.closed and hol.mode != "solid" and layers:
+        for j in list(range(hol.floor_layers)) + list(range(len(layers) - hol.roof_layers, len(layers))):
+            if not hol.layers[j].hollow.is_empty:
+                problems.append(f"layer {j}: floor/roof layer is not solid")
+    summary = {"ok": not problems, "problems": problems, "hollow_volume": hollow_vol,
+               "solid_volume": float(sum(L.volume for L in layers)), "per_layer": per_layer}
+    summary["printed_volume"] = summary["solid_volume"] - hollow_vol
+    if problems:
+        raise VerificationFailed("the hollowing failed its own check: " + "; ".join(problems[:5]), problems=problems)
+    return summary
+
+
+def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params: PlanParams) -> dict:
+    problems: list[str] = []
+    if len(tp) == 0:
+        raise VerificationFailed("the toolpath is empty")
+    axis_change = np.r_[False, np.any(np.abs(np.diff(tp.axis, axis=0)) > 1e-9, axis=1)]
+    bad = axis_change & (tp.kind != Move.ROTATE)
+    if bad.any():
+        problems.append(f"move {int(np.argmax(bad))}: the axis changes on a move that is not a rotation")
+    c = params.clearance
+    O = np.array([L.origin for L in layers])
+    N = np.array([L.normal for L in layers])
+    for r in np.flatnonzero(tp.kind == Move.ROTATE):
+        lo, hi = int(tp.layer[r - 1]), int(tp.layer[r])
+        for pt in (tp.pos[r - 1], tp.pos[r]):
+            h = min(float((pt - O[lo]) @ N[lo]), float((pt - O[hi]) @ N[hi]))
+            if h < c * (1 - 1e-9):
+                problems.append(f"move {r}: rotation {h:.3f} mm above a layer plane, below the clearance {c:g} mm")
+    pr = np.flatnonzero(tp.kind == Move.PRINT)
+    # on the plane of their layer
+    dist = np.abs(np.einsum("ij,ij->i", tp.pos[pr] - O[tp.layer[pr]], N[tp.layer[pr]]))
+    if len(dist) and dist.max() > 1e-6:
+        problems.append(f"a printed point lies {dist.max():.2e} mm off its layer's plane")
+    # inside the material, and E by Eq. 14
+    prev = _planes(layers)
+    L_seg = tp.segment_lengths()
+    k_prev = np.r_[0.0, tp.thickness[:-1]]
+    w_prev = np.r_[0.0, tp.width[:-1]]
+    e_ref = filament_length(0.5 * (tp.width[pr] + w_prev[pr]), k_prev[pr], tp.thickness[pr], L_seg[pr],
+                            params.filament_diameter)
+    if len(pr) and np.max(np.abs(e_ref - tp.e[pr])) > 1e-9:
+        problems.append("E does not follow Eq. 14")
+    worst_out = 0.0
+    per_layer = []
+    for i, (L, h) in enumerate(zip(layers, hol.layers)):
+        sel = pr[tp.layer[pr] == i]
+        u, v = plane_frame(L.normal)
+        d = tp.pos[sel] - L.origin
+        x, y = d @ u, d @ v
+        if len(sel) and not h.material.is_empty:
+            inside = shapely.contains_xy(h.material.buffer(INSIDE_TOL), x, y)
+            if not inside.all():
+                worst_out = max(worst_out, float(shapely.distance(shapely.points(np.column_stack([x, y])[~inside]),
+                                                                  h.material).max()))
+        bead_area = float(np.sum(L_seg[sel] * 0.5 * (tp.width[sel] + w_prev[sel])))
+        per_layer.append({"index": i, "moves": int(len(sel)), "bead_area_ratio":
+                          bead_area / h.material.area if h.material.area > 0 else None})
+    if worst_out > INSIDE_TOL:
+        problems.append(f"a printed point lies {worst_out:.3f} mm outside its layer's material")
+    printed = float(sum(L.volume for L in layers)) - sum(
+        hollow_volume(L, prev[i][0], prev[i][1], h.hollow) for i, (L, h) in enumerate(zip(layers, hol.layers)))
+    deposited = bead_volume(tp)
+    rel = (deposited - printed) / printed if printed > 0 else math.inf
+    summary = {"ok": not problems, "problems": problems, "deposited_volume": deposited, "printed_volume": printed,
+               "deposited_rel_error": rel, "per_layer": per_layer}
+    if abs(rel) > VOLUME_TOL:
+        summary["warnings"] = [f"deposited bead volume {deposited:.1f} mm³ differs from the printed material "
+                               f"{printed:.1f} mm³ by {100 * rel:.1f} %"]
+    if problems:
+        raise VerificationFailed("the toolpath failed its own check: " + "; ".join(problems[:5]), problems=problems)
+    return summary

@@ -1,0 +1,328 @@
+"""Contour-parallel toolpaths with variable extrusion (paper §4.4, Eq. 13–14; spec §2).
+
+Per layer, loops fill the material M(S) at interval w1 = R0: the first loop lies w1/2
+inside M's boundary (outer contour and hollow contour alike), the next ones w1 further in
+(Eq. 13 done with robust polygon offsets). Where the regular loops leave a core narrower
+than a bead (a wall whose width is not a multiple of w1), one more loop is laid along that
+core so the beads close the gap.
+
+Every printed point lies on the layer's plane; its local build thickness is
+k = ((x − p0)·n0)/(n·n0) against the previous plane (spec §2), and the filament fed on a
+straight segment of length L is E = w1·w2·L/(4 r_m²) with w2 the mean of its end
+thicknesses (Eq. 14).
+
+Loops are printed nearest-first, each started at its vertex nearest to where the nozzle
+is; jumps up to ``SEAM_JUMP`` beads stay on the plane, longer ones hop along n. Between
+layers the nozzle retracts along n until it is at least ``clearance`` above both planes,
+changes direction there (``ROTATE``), and approaches the next layer along its normal.
+Coordinates: plate frame, mm; speeds mm/s.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from shapely.geometry import Polygon
+from shapely.geometry.base import BaseGeometry
+from shapely.geometry.polygon import orient
+
+from .frames import plane_frame
+from .params import PlanParams
+from .sequence import Layer
+from .toolpath_model import Move, Toolpath
+
+#: a jump between loops up to this many bead widths is a travel on the plane
+SEAM_JUMP = 2.5
+#: lift along n (mm) for longer jumps inside a layer (at most the clearance)
+HOP = 1.0
+#: a left-over strip smaller than this many squared beads is not worth a loop
+GAP_MIN_AREA = 0.5
+#: offsets stop this fraction of a bead short of the nominal distance (see offset_loops)
+EDGE_EPS = 0.01
+#: an offset polygon thinner than this many beads (2·area/perimeter) is one bead along its middle
+THIN = 0.25
+#: medial-axis vertices nearer the edge than this fraction of the largest half-width are spurs
+SPUR_FRACTION = 0.3
+#: segments per quarter circle in the offsets
+QUAD_SEGS = 4
+#: loops shorter than this (mm) are dropped
+MIN_LOOP = 1e-3
+
+
+@dataclass
+class LayerLoops:
+    """The loops of one layer, 2-D in its plane frame, each closed (last point = first)."""
+
+    loops: list[np.ndarray]
+    widths: list                 # per loop: its bead width (w1), or per point for a gap-fill path
+    gap_loops: int
+
+
+def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
+    """Contour-parallel loops filling ``material`` (2-D) at interval ``w1`` (mm).
+
+    Offsets are taken a hair (``EDGE_EPS`` of a bead) short of w1/2, w1/2 + w1, ... so a wall
+    exactly n beads wide yields a thin strip rather than nothing; a strip thinner than
+    ``THIN`` beads is printed once, along its outer ring. Where loop j+1 does not reach the
+    part inside loop j's bead (a wall whose width is not a multiple of w1), the strip left
+    over (narrower than a bead) gets one loop along its middle with a bead as wide as the strip.
+    """
+    loops: list[np.ndarray] = []
+    widths: list[float] = []
+    if material.is_empty:
+        return LayerLoops(loops, widths, 0)
+    eps = EDGE_EPS * w1
+    offs = []
+    d = 0.5 * w1 - eps
+    while True:
+        off = material.buffer(-d, quad_segs=QUAD_SEGS)
+        if off.is_empty or off.area <= 0:
+            break
+        offs.append((d, off))
+        d += w1
+    gaps = 0
+    min_area = GAP_MIN_AREA * w1 * w1
+    for j, (dj, off) in enumerate(offs):
+        rings = _rings(off, w1)
+        loops.extend(rings)
+        widths.extend([w1] * len(rings))
+        inner = material.buffer(-(dj + 0.5 * w1 + eps), quad_segs=QUAD_SEGS)
+        if inner.is_empty or inner.area < min_area:
+            continue
+        if j + 1 < len(offs):
+            inner = inner.difference(offs[j + 1][1].buffer(0.5 * w1 + eps, quad_segs=QUAD_SEGS))
+        for p in shapely.get_parts(inner):
+            if isinstance(p, Polygon) and p.area >= min_area:
+                for path, wid in centre_paths(p, w1):
+                    loops.append(path)
+                    widths.append(wid)
+                    gaps += 1
+    # a material piece too thin for even the first loop: one bead along its middle
+    first = offs[0][1] if offs else Polygon()
+    rest = material.difference(first.buffer(0.5 * w1 + eps, quad_segs=QUAD_SEGS)) if offs else material
+    for p in shapely.get_parts(rest):
+        if isinstance(p, Polygon) and p.area >= min_area and p.buffer(-0.25 * w1).is_empty:
+            for path, wid in centre_paths(p, w1):
+                loops.append(path)
+                widths.append(wid)
+                gaps += 1
+    return LayerLoops(loops, widths, gaps)
+
+
+def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Open paths along the middle of a strip narrower than a bead, with the bead width at
+    each point (twice the distance to the strip's edge, at most w1).
+
+    The middle is the strip's medial axis, taken from the Voronoi diagram of its densely
+    sampled boundary: Voronoi edges whose ends lie inside the strip and at least
+    ``SPUR_FRACTION`` of the strip's largest half-width from its edge (spurs into the corners
+    are dropped), merged into polylines. Returns [(points (m, 2), widths (m,)), ...].
+    """
+    from scipy.spatial import Voronoi
+
+    step = 0.125 * w1
+    ring_pts = []
+    for ring in [strip.exterior, *strip.interiors]:
+        n = max(8, int(math.ceil(ring.length / step)))
+        at = np.linspace(0.0, ring.length, n, endpoint=False)
+        ring_pts.append(shapely.get_coordinates(shapely.line_interpolate_point(ring, at)))
+    pts = np.vstack(ring_pts)
+    if len(pts) < 4:
+        return []
+    try:
+        vor = Voronoi(pts)
+    except Exception:                     # degenerate (collinear) samples: nothing to fill
+        return []
+    rv = np.asarray(vor.ridge_vertices)
+    rv = rv[(rv >= 0).all(axis=1)]
+    V = vor.vertices
+    inside = shapely.contains_xy(strip, V[:, 0], V[:, 1])
+    rad = shapely.distance(shapely.points(V), strip.boundary)
+    rmax = float(rad[inside].max()) if inside.any() else 0.0
+    if rmax <= 0:
+        return []
+    keep_v = inside & (rad >= SPUR_FRACTION * rmax)
+    rv = rv[keep_v[rv].all(axis=1)]
+    if len(rv) == 0:
+        return []
+    merged = shapely.line_merge(shapely.MultiLineString([V[a_b] for a_b in rv]))
+    out = []
+    for line in shapely.get_parts(merged):
+        xy = shapely.get_coordinates(line)
+        if len(xy) < 2 or line.length < 0.5 * w1:
+            continue
+        r = shapely.distance(shapely.points(xy), strip.boundary)
+        out.append((xy, np.minimum(2.0 * r, w1)))
+    return out
+
+
+def _rings(geom: BaseGeometry, w1: float) -> list[np.ndarray]:
+    """Closed rings of the polygons of ``geom``; a polygon thinner than THIN·w1 gives only its
+    outer ring (it stands for one bead along its middle)."""
+    out = []
+    for poly in shapely.get_parts(geom):
+        if not isinstance(poly, Polygon) or poly.is_empty:
+            continue
+        poly = orient(poly, 1.0)
+        thin = 2.0 * poly.area / max(poly.length, 1e-12) < THIN * w1
+        rings = [poly.exterior] if thin else [poly.exterior, *poly.interiors]
+        for ring in rings:
+            xy = np.asarray(ring.coords)
+            if len(xy) >= 4 and ring.length > MIN_LOOP:
+                out.append(xy)
+    return out
+
+
+def order_loops(loops: list[np.ndarray], start_xy: np.ndarray) -> tuple[list[np.ndarray], list[int], list[bool]]:
+    """Nearest-first order. A closed loop (last point = first) is rotated to start at its
+    vertex nearest the nozzle; an open path is entered at its nearer end.
+
+    Returns the oriented loops, each one's index in ``loops``, and whether it was reversed.
+    """
+    todo = list(range(len(loops)))
+    closed = [len(lp) > 2 and np.array_equal(lp[0], lp[-1]) for lp in loops]
+    here = np.asarray(start_xy, float)
+    out, order, flipped = [], [], []
+    while todo:
+        best = None
+        for j in todo:                      # a few loops per layer: the search is vectorised per loop
+            cand = loops[j][:-1] if closed[j] else loops[j][[0, -1]]
+            d2 = np.einsum("ij,ij->i", cand - here, cand - here)
+            k = int(np.argmin(d2))
+            if best is None or d2[k] < best[0]:
+                best = (d2[k], j, k)
+        _, j, k = best
+        if closed[j]:
+            ring = loops[j][:-1]
+            path = np.vstack([ring[k:], ring[:k], ring[k:k + 1]])
+            rev = False
+        else:
+            rev = k == 1
+            path = loops[j][::-1] if rev else loops[j]
+        out.append(path)
+        order.append(j)
+        flipped.append(rev)
+        here = path[-1]
+        todo.remove(j)
+    return out, order, flipped
+
+
+def local_thickness(points: np.ndarray, prev_origin, prev_normal, normal) -> np.ndarray:
+    """(m,) k = ((x − p0)·n0)/(n·n0) for points x (m, 3) on the layer (spec §2)."""
+    n0 = np.asarray(prev_normal, float)
+    return ((points - np.asarray(prev_origin, float)) @ n0) / float(np.asarray(normal, float) @ n0)
+
+
+def filament_length(w1, k_a: np.ndarray, k_b: np.ndarray, length: np.ndarray, filament_diameter: float) -> np.ndarray:
+    """Eq. 14 with w2 the mean end thickness: E = w1·w2·L / (4 r_m²) (mm of filament; w1 is the
+    bead width of the move)."""
+    r_m = 0.5 * filament_diameter
+    return w1 * 0.5 * (k_a + k_b) * length / (4.0 * r_m * r_m)
+
+
+class _Builder:
+    """Accumulates moves as lists of arrays (one concatenation at the end)."""
+
+    def __init__(self) -> None:
+        self.chunks: list[Toolpath] = []
+
+    def add(self, pos, axis, layer, kind, thickness, feed, e, width=0.0) -> None:
+        pos = np.atleast_2d(np.asarray(pos, float))
+        m = len(pos)
+        full = lambda v: np.broadcast_to(np.asarray(v, float), (m,)) if np.ndim(v) == 0 else np.asarray(v, float)
+        self.chunks.append(Toolpath(pos, np.broadcast_to(np.asarray(axis, float), (m, 3)), np.full(m, layer),
+                                    np.full(m, int(kind)), full(thickness), full(feed), full(e), full(width)))
+
+    def build(self, meta: dict) -> Toolpath:
+        return Toolpath.concat(self.chunks, meta)
+
+
+def plan_toolpath(layers: list[Layer], materials: list[BaseGeometry], params: PlanParams,
+                  progress=None) -> Toolpath:
+    """The whole plan's moves (see the module docstring)."""
+    w1 = params.nozzle_diameter
+    c = params.clearance
+    hop = min(HOP, c)
+    vp, vt = params.print_speed, params.travel_speed
+    b = _Builder()
+    prev_o, prev_n = np.zeros(3), np.array([0.0, 0.0, 1.0])
+    here3: np.ndarray | None = None
+    last_i = -1
+    stats = {"loops": 0, "gap_loops": 0, "hops": 0, "layers_without_material": 0}
+    for i, (L, M) in enumerate(zip(layers, materials)):
+        n, o = L.normal, L.origin
+        u, v = plane_frame(n)
+        lift = lambda xy: o + xy[:, :1] * u + xy[:, 1:2] * v
+        ll = offset_loops(M, w1)
+        stats["loops"] += len(ll.loops)
+        stats["gap_loops"] += ll.gap_loops
+        if not ll.loops:
+            stats["layers_without_material"] += 1
+            prev_o, prev_n = o, n
+            continue
+        start_xy = np.zeros(2) if here3 is None else np.array([(here3 - o) @ u, (here3 - o) @ v])
+        loops, order, flipped = order_loops(ll.loops, start_xy)
+        first = lift(loops[0][:1])[0]
+        # change of layer: up to clearance above both planes, rotate there, approach
+        if here3 is None:
+            e_up = c
+            b.add(first + e_up * n, n, i, Move.TRAVEL, 0.0, vt, 0.0)
+        else:
+            pn, po = layers[last_i].normal, layers[last_i].origin
+            d_up = max(c, (c - float((here3 - o) @ n)) / float(pn @ n))
+            b.add(here3 + d_up * pn, pn, last_i, Move.RETRACT, 0.0, vt, 0.0)
+            e_up = max(c, (c - float((first - po) @ pn)) / float(n @ pn))
+            b.add(first + e_up * n, n, i, Move.ROTATE, 0.0, vt, 0.0)
+        here = first
+        for j, ring in enumerate(loops):
+            pts = lift(ring)
+            k = local_thickness(pts, prev_o, prev_n, n)
+            w = np.broadcast_to(np.asarray(ll.widths[order[j]], float), (len(pts),))
+            w = w[::-1] if flipped[j] else w
+            if j == 0:
+                b.add(first, n, i, Move.APPROACH, k[0], vt, 0.0, w[0])
+            else:
+                jump = float(np.linalg.norm(pts[0] - here))
+                if jump <= SEAM_JUMP * w1:
+                    b.add(pts[0], n, i, Move.TRAVEL, k[0], vt, 0.0, w[0])
+                else:
+                    stats["hops"] += 1
+                    b.add(here + hop * n, n, i, Move.RETRACT, 0.0, vt, 0.0)
+                    b.add(pts[0] + hop * n, n, i, Move.TRAVEL, 0.0, vt, 0.0)
+                    b.add(pts[0], n, i, Move.APPROACH, k[0], vt, 0.0, w[0])
+            seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+            e = filament_length(0.5 * (w[:-1] + w[1:]), k[:-1], k[1:], seg, params.filament_diameter)
+            b.add(pts[1:], n, i, Move.PRINT, k[1:], vp, e, w[1:])
+            here = pts[-1]
+        here3, last_i = here, i
+        prev_o, prev_n = o, n
+        if progress is not None and (i % 20 == 0 or i == len(layers) - 1):
+            progress((i + 1) / len(layers), f"layer {i + 1}/{len(layers)}")
+    if here3 is not None:
+        n_last = layers[last_i].normal
+        b.add(here3 + c * n_last, n_last, last_i, Move.RETRACT, 0.0, vt, 0.0)
+    meta = {"bead_width": w1, "filament_diameter": params.filament_diameter, "clearance": c, "hop": hop,
+            "seam_jump": SEAM_JUMP * w1, **stats}
+    return b.build(meta)
+
+
+def print_time(tp: Toolpath) -> float:
+    """Estimated time (s): move lengths over feeds (no acceleration model)."""
+    L = tp.segment_lengths()
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(tp.feed > 0, L / tp.feed, 0.0)
+    return float(t.sum())
+
+
+def bead_volume(tp: Toolpath) -> float:
+    """Deposited volume (mm³) in the bead model of Eq. 14: Σ w1·w2·L = Σ E·4 r_m²."""
+    r_m = 0.5 * tp.meta["filament_diameter"]
+    return float(tp.e.sum() * 4.0 * r_m * r_m)
+
+
+def filament_mass(e_total_mm: float, filament_diameter: float, density_g_cm3: float = 1.24) -> float:
+    """Mass (g) of a filament length (mm); default density of PLA."""
+    area = math.pi * (0.5 * filament_diameter) ** 2
+    return e_total_mm * area * density_g_cm3 / 1000.0

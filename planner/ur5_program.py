@@ -1,0 +1,266 @@
+"""The UR5 program artefact (schema ``hollowprint.ur5_program/1``) and its preflight.
+
+Every toolpath move ends at a waypoint. For waypoint i the *contact frame* C_i in the plate
+frame has its origin at the tool tip, its z axis along the material flow (−n) and its x
+axis the plate's x axis projected perpendicular to z (the plate's y axis where x is nearly
+parallel to n). With the calibration of :class:`planner.machine_config.Ur5Calibration`:
+
+- ``nozzle_on_robot``: TCP_i = T_base←plate · C_i, flange_i = TCP_i · T_tool⁻¹;
+- ``part_on_robot``:  plate_i = T_base←nozzle · C_i⁻¹ (the part brought to the fixed nozzle),
+  TCP_i = plate_i, flange_i = plate_i · T_tool⁻¹.
+
+The preflight fails the plan (:class:`PreflightFailed`, naming the layer and the reason) when
+a waypoint cannot be reached by the UR5 inside its joint limits and clear of singularities
+(:func:`planner.ur5.preflight`), when a commanded speed exceeds the cell's limit, or when the
+nozzle model (cone + cylinder, :class:`planner.machine_config.NozzleModel`) would touch the
+plate or the part printed so far (see :func:`collision_check`).
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from . import ur5
+from .errors import PlanError
+from .frames import plane_frame
+from .machine_config import MachineConfig, NozzleModel, Ur5Calibration
+from .part import Part
+from .sequence import Layer
+from .toolpath_model import Move, Toolpath
+
+SCHEMA_UR5 = "hollowprint.ur5_program/1"
+JSON_MAX_WAYPOINTS = 100_000
+#: waypoints solved per inverse-kinematics batch
+IK_CHUNK = 20_000
+#: samples closer than this (mm) above the current plane count as the layer itself
+COLLISION_TOL = 1e-3
+#: the nozzle may come this close (mm) to the plate
+PLATE_TOL = 1e-6
+
+
+class PreflightFailed(PlanError):
+    """The machine program cannot be executed safely as planned (reach, singularity, limits,
+    speed or collision): the calibration or the plan must change."""
+
+    code = "preflight_failed"
+
+
+@dataclass
+class Ur5Program:
+    tcp: np.ndarray          # (m, 4, 4) TCP poses in the base frame, mm
+    flange: np.ndarray       # (m, 4, 4) flange poses in the base frame, mm
+    q: np.ndarray            # (m, 6) joint values, rad
+    toolpath: Toolpath
+    calibration: Ur5Calibration
+    checks: dict
+
+
+def contact_frames(tp: Toolpath) -> np.ndarray:
+    """(m, 4, 4) contact frames C_i in the plate frame (see the module docstring)."""
+    z = -tp.axis
+    ref = np.tile([1.0, 0.0, 0.0], (len(tp), 1))
+    near = np.abs(z[:, 0]) > 0.9
+    ref[near] = [0.0, 1.0, 0.0]
+    x = ref - np.einsum("ij,ij->i", ref, z)[:, None] * z
+    x /= np.linalg.norm(x, axis=1)[:, None]
+    y = np.cross(z, x)
+    C = np.zeros((len(tp), 4, 4))
+    C[:, :3, 0], C[:, :3, 1], C[:, :3, 2], C[:, :3, 3] = x, y, z, tp.pos
+    C[:, 3, 3] = 1.0
+    return C
+
+
+def _inv(T: np.ndarray) -> np.ndarray:
+    R = T[..., :3, :3]
+    out = np.zeros_like(T)
+    Rt = np.swapaxes(R, -1, -2)
+    out[..., :3, :3] = Rt
+    out[..., :3, 3] = -np.einsum("...ij,...j->...i", Rt, T[..., :3, 3])
+    out[..., 3, 3] = 1.0
+    return out
+
+
+def waypoint_poses(tp: Toolpath, cal: Ur5Calibration) -> tuple[np.ndarray, np.ndarray]:
+    """(TCP, flange) poses (m, 4, 4) in the robot base frame, mm."""
+    C = contact_frames(tp)
+    T_tool = ur5.pose_to_matrix(np.asarray(cal.tool_offset, float))
+    if cal.mount == "nozzle_on_robot":
+        tcp = ur5.pose_to_matrix(np.asarray(cal.plate_pose, float)) @ C
+    else:
+        tcp = ur5.pose_to_matrix(np.asarray(cal.nozzle_pose, float)) @ _inv(C)
+    return tcp, ur5.flange_from_tcp(tcp, T_tool)
+
+
+def collision_check(tp: Toolpath, layers: list[Layer], part: Part, nozzle: NozzleModel,
+                    max_samples: int = 200_000) -> dict:
+    """Nozzle model against the plate and the part printed so far, at every print waypoint.
+
+    The printed part at layer i is sampled by the mesh's vertices and face centroids and by
+    the section vertices of the earlier layers (the tops of what is printed); a sample is
+    printed by layer i when it lies below one of the planes 0..i. A sample at height h above
+    plane i (along n_i, h > 0) collides with the nozzle at waypoint w of that layer when its
+    distance from w across n_i is below h·tan β (cone, h ≤ cone height) or the cylinder
+    radius (above the cone, within the cylinder height). The plate (z = 0) collides when
+    the lowest rim of the cone or the cylinder at a waypoint dips below it.
+    Returns {"ok", "first": {layer, waypoint, what, distance} or None, ...}.
+    """
+    tanb = math.tan(math.radians(nozzle.cone_half_angle))
+    Hc, R, Hz = nozzle.cone_height, nozzle.cylinder_radius, nozzle.cylinder_height
+    pr = np.flatnonzero(tp.kind == Move.PRINT)
+    res = {"ok": True, "first": None, "samples": 0, "model": nozzle.model_dump()}
+    if len(pr) == 0:
+        return res
+    # plate: lowest point of the cone rim and of the cylinder's bottom and top rims
+    n = tp.axis[pr]
+    sin_t = np.sqrt(np.clip(1.0 - n[:, 2] ** 2, 0.0, 1.0))
+    low = tp.pos[pr, 2] + np.minimum.reduce([Hc * n[:, 2] - Hc * tanb * sin_t,
+                                             Hc * n[:, 2] - R * sin_t,
+                                             (Hc + Hz) * n[:, 2] - R * sin_t])
+    if np.any(low < -PLATE_TOL):
+        j = int(np.argmax(low < -PLATE_TOL))
+        res.update(ok=False, first={"layer": int(tp.layer[pr[j]]), "waypoint": int(pr[j]), "what": "plate",
+                                    "distance": float(low[j])})
+        return res
+    # samples of the part
+    real = part.real_faces
+    pts = [part.vertices, part.centroids[real]]
+    for L in layers:
+        for p in L.region_3d():
+            pts.append(p["outer"])
+    S = np.vstack(pts)
+    if len(S) > max_samples:
+        S = S[np.linspace(0, len(S) - 1, max_samples).astype(int)]
+    res["samples"] = int(len(S))
+    O = np.array([L.origin for L in layers])
+    N = np.array([L.normal for L in layers])
+    # first layer whose plane has the sample on or below it (printed from that layer on)
+    first = np.full(len(S), len(layers), dtype=np.int64)
+    for a in range(0, len(layers), 256):
+        d = np.einsum("ij,kj->ik", S, N[a:a + 256]) - np.einsum("kj,kj->k", O[a:a + 256], N[a:a + 256])[None]
+        below = d <= COLLISION_TOL
+        hit = below.any(axis=1)
+        sel = hit & (first == len(layers))
+        first[sel] = a + np.argmax(below[sel], axis=1)
+    order = np.argsort(first, kind="stable")
+    counts = np.searchsorted(first[order], np.arange(len(layers) + 1))
+    for i, L in enumerate(layers):
+        w = pr[tp.layer[pr] == i]
+        if len(w) == 0:
+            continue
+        printed = S[order[:counts[i + 1]]]
+        h = (printed - L.origin) @ L.normal
+        cand = printed[(h > COLLISION_TOL) & (h <= Hc + Hz)]
+        if len(cand) == 0:
+            continue
+        hc = (cand - L.origin) @ L.normal
+        u, v = plane_frame(L.normal)
+        W2 = np.column_stack([(tp.pos[w] - L.origin) @ u, (tp.pos[w] - L.origin) @ v])
+        C2 = np.column_stack([(cand - L.origin) @ u, (cand - L.origin) @ v])
+        dist, idx = cKDTree(W2).query(C2)
+        allowed = np.where(hc <= Hc, hc * tanb, R)
+        bad = dist < allowed
+        if bad.any():
+            j = int(np.argmax(bad))
+            res.update(ok=False, first={"layer": i, "waypoint": int(w[idx[j]]), "what": "part",
+                                        "distance": float(dist[j]), "height": float(hc[j]),
+                                        "point": cand[j].round(3).tolist()})
+            return res
+    return res
+
+
+def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: MachineConfig) -> Ur5Program:
+    """Waypoints, IK preflight, speed and collision checks; raises :class:`PreflightFailed`."""
+    cal = cfg.ur5
+    if len(tp) == 0:
+        raise PreflightFailed("the toolpath is empty: nothing to program")
+    tcp, flange = waypoint_poses(tp, cal)
+    limits = None if cal.joint_limits is None else np.asarray(cal.joint_limits, float)
+    q_prev = np.asarray(cal.q_start, float)
+    qs, meas, steps = [], {"wrist": [], "elbow": [], "shoulder": []}, []
+    for a in range(0, len(tp), IK_CHUNK):         # chunks bound the IK's temporaries
+        pf = ur5.preflight(flange[a:a + IK_CHUNK], q_prev, limits=limits, min_wrist=cal.min_wrist,
+                           min_elbow=cal.min_elbow, min_shoulder_mm=cal.min_shoulder_mm,
+                           max_joint_step=cal.max_joint_step)
+        if not pf.all_ok:
+            j = int(pf.first_failure)
+            i = a + j
+            raise PreflightFailed(
+                f"UR5 preflight failed at layer {int(tp.layer[i])} ({Move(int(tp.kind[i])).name.lower()} move, "
+                f"{pf.describe(j).replace(f'waypoint {j}', f'waypoint {i}', 1)}). {_counts(pf.reason)}",
+                layer=int(tp.layer[i]), waypoint=i, reason=str(pf.reason[j]))
+        qs.append(pf.q)
+        steps.append(pf.joint_step)
+        for k in meas:
+            meas[k].append(pf.measures[k])
+        q_prev = pf.q[-1]
+    fast = np.flatnonzero(tp.feed > cal.max_tcp_speed)
+    if len(fast):
+        i = int(fast[0])
+        raise PreflightFailed(f"UR5 preflight failed at layer {int(tp.layer[i])}: speed {tp.feed[i]:g} mm/s exceeds "
+                              f"the cell's max_tcp_speed {cal.max_tcp_speed:g} mm/s", layer=int(tp.layer[i]),
+                              waypoint=i, reason="speed")
+    col = collision_check(tp, layers, part, cfg.nozzle)
+    if not col["ok"]:
+        f = col["first"]
+        what = ("the plate" if f["what"] == "plate" else
+                f"the printed part at {f['point']} ({f['height']:.2f} mm above the layer, {f['distance']:.2f} mm "
+                f"from the nozzle axis)")
+        raise PreflightFailed(f"collision at layer {f['layer']}, waypoint {f['waypoint']}: the nozzle model touches {what}",
+                              layer=f["layer"], waypoint=f["waypoint"], reason=f"collision_{f['what']}")
+    meas = {k: np.concatenate(v) for k, v in meas.items()}
+    q_all = np.vstack(qs)
+    checks = {"waypoints": len(tp), "ik_ok": True, "collision": col, "max_joint_step": float(np.nanmax(np.concatenate(steps))),
+              "min_wrist": float(np.nanmin(meas["wrist"])), "min_elbow": float(np.nanmin(meas["elbow"])),
+              "min_shoulder_mm": float(np.nanmin(meas["shoulder"])), "max_speed": float(tp.feed.max())}
+    return Ur5Program(tcp=tcp, flange=flange, q=q_all, toolpath=tp, calibration=cal, checks=checks)
+
+
+def _counts(reason: np.ndarray) -> str:
+    vals, cnt = np.unique(reason[reason != ""], return_counts=True)
+    return "Failing waypoints: " + ", ".join(f"{v} {c}" for v, c in zip(vals, cnt)) if len(vals) else ""
+
+
+def write_ur5_program(prog: Ur5Program, out_dir: Path) -> Path:
+    """``ur5_program.json`` (or ``.npz`` above JSON_MAX_WAYPOINTS), columnar like the toolpath.
+
+    Columns: ``tcp`` [x, y, z (mm), rx, ry, rz (rad)] in the base frame, ``q`` (rad),
+    ``speed`` (mm/s, tool tip relative to the part), ``e`` (mm of filament fed on the move to
+    this waypoint), ``extrude_rate`` (mm/s of filament), ``kind``, ``layer``.
+    """
+    tp = prog.toolpath
+    L = tp.segment_lengths()
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rate = np.where((tp.e > 0) & (L > 0), tp.e * tp.feed / np.where(L > 0, L, 1.0), 0.0)
+    cols = {"tcp": ur5.matrix_to_pose(prog.tcp), "q": prog.q, "speed": tp.feed, "e": tp.e,
+            "extrude_rate": rate, "kind": tp.kind, "layer": tp.layer}
+    head = {"schema": SCHEMA_UR5, "units": {"length": "mm", "angle": "rad", "speed": "mm/s", "e": "mm of filament"},
+            "frame": "robot base", "calibration": prog.calibration.model_dump(mode="json"),
+            "kinds": {str(int(k)): k.name.lower() for k in Move}, "count": len(tp), "checks": prog.checks,
+            "note": "UR script poses are in metres: divide tcp[:3] by 1000 for movel/servol"}
+    out_dir = Path(out_dir)
+    fmt = "json" if len(tp) <= JSON_MAX_WAYPOINTS else "npz"
+    path = out_dir / f"ur5_program.{fmt}"
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=out_dir)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            if fmt == "json":
+                head["waypoints"] = {k: (np.round(v, 6).tolist() if v.dtype.kind == "f" else v.tolist())
+                                     for k, v in cols.items()}
+                f.write(json.dumps(head, separators=(",", ":"), allow_nan=False).encode())
+            else:
+                np.savez_compressed(f, header=np.array(json.dumps(head)), **cols)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+    return path
