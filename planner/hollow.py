@@ -48,6 +48,8 @@ from .sequence import Layer
 APEX_AREA = 2e-4
 #: resolution of the bisection on the offset l0 (mm)
 OFFSET_RESOLUTION = 2e-3
+#: regions are simplified by this much (mm) before the offsets of the bisection
+SIMPLIFY = 2e-3
 #: pieces of hollow or material smaller than this (mm²) are dropped as numerical dust
 DUST_AREA = 1e-4
 #: segments per quarter circle in polygon offsets
@@ -167,28 +169,44 @@ def inradius(region: BaseGeometry) -> float:
     return best
 
 
-def paper_offset(region: BaseGeometry, gam: BaseGeometry, r: float, l_low: float, l_up: float
-                 ) -> tuple[float | None, BaseGeometry]:
+def paper_offset(region: BaseGeometry, gam: BaseGeometry, r: float, l_low: float, l_up: float,
+                 guess: float | None = None) -> tuple[float | None, BaseGeometry]:
     """Eq. 12: the smallest l0 ∈ [l_L, l_U] with the layer above supported (bisection).
 
-    Returns (l0, hollow) or (None, EMPTY) when no such l0 leaves a hollow.
+    The hollow shrinks monotonically with l0, so support is monotone in l0 and bisection is
+    exact to ``OFFSET_RESOLUTION``. Offsets are taken of the region simplified by
+    ``SIMPLIFY`` mm and deepened by the same amount, so the hollow stays inside the true
+    offset. ``guess`` (the previous layer's l0) brackets the search. Returns (l0, hollow) or
+    (None, EMPTY) when no such l0 leaves a hollow.
     """
     if l_up <= l_low:
         return None, EMPTY
+    simple = region.simplify(SIMPLIFY)
 
     def hollow_at(l: float) -> BaseGeometry:
-        return _drop_dust(region.buffer(-l, quad_segs=QUAD_SEGS))
+        return _drop_dust(simple.buffer(-(l + SIMPLIFY), quad_segs=QUAD_SEGS))
+
+    def good(h: BaseGeometry) -> bool:
+        return h.is_empty or overlap_ok(h, gam, r)[0]
 
     h = hollow_at(l_low)
     if h.is_empty:
         return None, EMPTY
-    if overlap_ok(h, gam, r)[0]:
+    if good(h):
         return l_low, h
     lo, hi = l_low, l_up                  # lo fails; hi gives an empty hollow (supported)
+    if guess is not None and lo < guess < hi:
+        step = 8 * OFFSET_RESOLUTION      # bracket around the previous layer's offset
+        a, b = max(lo, guess - step), min(hi, guess + step)
+        if a > lo and not good(hollow_at(a)):
+            lo = a
+        if good(hollow_at(b)):
+            hi = b
+            if a > l_low and good(hollow_at(a)):
+                hi = a
     while hi - lo > OFFSET_RESOLUTION:
         mid = 0.5 * (lo + hi)
-        hm = hollow_at(mid)
-        if hm.is_empty or overlap_ok(hm, gam, r)[0]:
+        if good(hollow_at(mid)):
             hi = mid
         else:
             lo = mid
@@ -239,6 +257,7 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> Hollow
     out: list[HollowLayer | None] = [None] * n
     gam = EMPTY              # Γ_r of the layer above, in the current layer's frame
     r_up = 0.0               # the relaxation r of the layer above (that Γ_r was shrunk by)
+    last_offset = None       # l0 of the layer above: brackets the next bisection
     stats = {"bisections": 0, "widened_layers": 0, "unsupported_solid": 0}
     for i in range(n - 1, -1, -1):
         L, R = layers[i], regions[i]
@@ -254,7 +273,8 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> Hollow
         H = EMPTY
         if not solid:
             l_up = inradius(R)
-            offset, H = paper_offset(R, gam, r_up, l_low, l_up)
+            offset, H = paper_offset(R, gam, r_up, l_low, l_up, guess=last_offset)
+            last_offset = offset
             stats["bisections"] += 1
             if mode == "maximal":
                 A = _drop_dust(R.buffer(-l_low, quad_segs=QUAD_SEGS).difference(gam) if not gam.is_empty

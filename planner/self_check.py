@@ -16,9 +16,9 @@ import math
 import numpy as np
 import shapely
 
-from .errors import VerificationFailed
+from .errors import ParameterError, VerificationFailed
 from .frames import plane_frame
-from .hollow import HollowResult, gamma_r, hollow_volume, overlap_ok
+from .hollow import HollowResult, gamma_r, hollow_volume, inradius, overlap_ok
 from .params import PlanParams
 from .sequence import Layer
 from .toolpath import bead_volume, filament_length
@@ -28,6 +28,12 @@ from .toolpath_model import Move, Toolpath
 INSIDE_TOL = 0.05
 #: deposited bead volume against printed material volume
 VOLUME_TOL = 0.03
+#: layers no bead fits in may hold at most this fraction of the part's volume
+UNPRINTABLE_FRACTION = 0.01
+
+
+class NozzleTooLarge(ParameterError):
+    code = "nozzle_too_large"
 
 
 def _planes(layers: list[Layer]):
@@ -114,6 +120,19 @@ def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params:
         bead_area = float(np.sum(L_seg[sel] * 0.5 * (tp.width[sel] + w_prev[sel])))
         per_layer.append({"index": i, "moves": int(len(sel)), "bead_area_ratio":
                           bead_area / h.material.area if h.material.area > 0 else None})
+    # material no bead fits in: a nozzle too large for the part's thinnest sections
+    empty = [i for i, pl in enumerate(per_layer) if pl["moves"] == 0 and hol.layers[i].material.area > 0]
+    if empty:
+        lost = sum(layers[i].volume - hollow_volume(layers[i], prev[i][0], prev[i][1], hol.layers[i].hollow)
+                   for i in empty)
+        total = float(sum(L.volume for L in layers))
+        if lost > UNPRINTABLE_FRACTION * total:
+            widths = [2 * inradius(hol.layers[i].material) for i in empty]
+            raise NozzleTooLarge(
+                f"nozzle_diameter {params.nozzle_diameter:g} mm is too large for this part: {len(empty)} layers "
+                f"(first {empty[0]}, last {empty[-1]}) are narrower than one bead (widest inscribed circle "
+                f"{max(widths):.3f} mm) and would not be printed ({100 * lost / total:.1f} % of the volume)",
+                field="nozzle_diameter", layers=empty[:50])
     if worst_out > INSIDE_TOL:
         problems.append(f"a printed point lies {worst_out:.3f} mm outside its layer's material")
     printed = float(sum(L.volume for L in layers)) - sum(
