@@ -31,6 +31,15 @@ class AcMachineConfig(BaseModel):
     a_limits: tuple[float, float] = Field((-120.0, 120.0), description="degrees")
     c_limits: Optional[tuple[float, float]] = Field(None, description="degrees; None: continuous")
 
+    @model_validator(mode="after")
+    def _valid_machine(self) -> "AcMachineConfig":
+        from .errors import PlanError
+        try:
+            self.build()
+        except PlanError as exc:
+            raise ValueError(exc.message) from None
+        return self
+
     def build(self):
         from .machine_ac import AcMachine
         return AcMachine(name=self.name, a_center=self.a_center, c_center=self.c_center,

@@ -77,7 +77,11 @@ def verify_hollow(layers: list[Layer], hol: HollowResult, params: PlanParams) ->
 def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params: PlanParams) -> dict:
     problems: list[str] = []
     if len(tp) == 0:
-        raise VerificationFailed("the toolpath is empty")
+        widths = [2 * inradius(h.material) for h in hol.layers if not h.material.is_empty]
+        raise NozzleTooLarge(
+            f"nozzle_diameter {params.nozzle_diameter:g} mm is too large for this part: no layer holds a single "
+            f"bead (the widest section's inscribed circle is {max(widths, default=0.0):.3f} mm across)",
+            field="nozzle_diameter")
     axis_change = np.r_[False, np.any(np.abs(np.diff(tp.axis, axis=0)) > 1e-9, axis=1)]
     bad = axis_change & (tp.kind != Move.ROTATE)
     if bad.any():
