@@ -139,15 +139,18 @@ def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray
     rv = rv[(rv >= 0).all(axis=1)]
     V = vor.vertices
     inside = shapely.contains_xy(strip, V[:, 0], V[:, 1])
-    rad = shapely.distance(shapely.points(V), strip.boundary)
-    rmax = float(rad[inside].max()) if inside.any() else 0.0
+    if not inside.any():
+        return []
+    rad = np.zeros(len(V))
+    rad[inside] = shapely.distance(shapely.points(V[inside]), strip.boundary)
+    rmax = float(rad.max())
     if rmax <= 0:
         return []
     keep_v = inside & (rad >= SPUR_FRACTION * rmax)
     rv = rv[keep_v[rv].all(axis=1)]
     if len(rv) == 0:
         return []
-    merged = shapely.line_merge(shapely.MultiLineString([V[a_b] for a_b in rv]))
+    merged = shapely.line_merge(shapely.multilinestrings(shapely.linestrings(V[rv])))
     out = []
     for line in shapely.get_parts(merged):
         xy = shapely.get_coordinates(line)
