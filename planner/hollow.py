@@ -52,6 +52,8 @@ OFFSET_RESOLUTION = 2e-3
 SIMPLIFY = 2e-3
 #: pieces of hollow or material smaller than this (mm²) are dropped as numerical dust
 DUST_AREA = 1e-4
+#: hollow slits narrower than twice this (mm) are closed (material gains at most this much)
+SLIT = 2e-3
 #: segments per quarter circle in polygon offsets
 QUAD_SEGS = 4
 
@@ -285,11 +287,15 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> Hollow
                 stats["unsupported_solid"] += 1
         M = R if H.is_empty else _polygonal(R.difference(H))
         if not H.is_empty:
+            # close hair-line slits of hollow inside the material (Boolean artefacts)
+            M = _polygonal(M.buffer(SLIT, quad_segs=QUAD_SEGS).buffer(-SLIT, quad_segs=QUAD_SEGS).intersection(R))
             M2 = printable(R, M, bead)
             if M2 is not M:
                 stats["widened_layers"] += 1
-                M = M2
-                H = _drop_dust(R.difference(M))
+            M = M2
+            H = _drop_dust(R.difference(M))
+            if H.is_empty:
+                M = R
         ok, ov = overlap_ok(H, gam, r_up)
         out[i] = HollowLayer(region=R, material=M, hollow=H, offset=offset, r=r, solid=solid,
                              support_overlap=ov, extras={"supported": ok})

@@ -38,13 +38,13 @@ SEAM_JUMP = 2.5
 #: lift along n (mm) for longer jumps inside a layer (at most the clearance)
 HOP = 1.0
 #: a left-over strip smaller than this many squared beads is not worth a loop
-GAP_MIN_AREA = 0.5
-#: offsets stop this fraction of a bead short of the nominal distance (see offset_loops)
-EDGE_EPS = 0.01
-#: an offset polygon thinner than this many beads (2·area/perimeter) is one bead along its middle
+GAP_MIN_AREA = 0.1
+#: offset parts thinner than this many beads are left to the gap fill
 THIN = 0.25
 #: medial-axis vertices nearer the edge than this fraction of the largest half-width are spurs
-SPUR_FRACTION = 0.3
+SPUR_FRACTION = 0.1
+#: medial paths shorter than this many beads are dropped (a blob gets one stroke instead)
+MIN_PATH = 0.25
 #: segments per quarter circle in the offsets
 QUAD_SEGS = 4
 #: loops shorter than this (mm) are dropped
@@ -63,47 +63,40 @@ class LayerLoops:
 def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
     """Contour-parallel loops filling ``material`` (2-D) at interval ``w1`` (mm).
 
-    Offsets are taken a hair (``EDGE_EPS`` of a bead) short of w1/2, w1/2 + w1, ... so a wall
-    exactly n beads wide yields a thin strip rather than nothing; a strip thinner than
-    ``THIN`` beads is printed once, along its outer ring. Where loop j+1 does not reach the
-    part inside loop j's bead (a wall whose width is not a multiple of w1), the strip left
-    over (narrower than a bead) gets one loop along its middle with a bead as wide as the strip.
+    Loops are the rings of the inward offsets at w1/2, w1/2 + w1, ... after a morphological
+    opening that removes their parts thinner than ``THIN`` beads (the two sides of such a part
+    would lay two beads on one). What the loops' beads leave uncovered — walls whose width is not a
+    multiple of w1, those thin pieces, corners — is a set of strips about a bead wide or
+    less; each gets paths along its medial axis with a bead as wide as the strip
+    (:func:`centre_paths`).
     """
     loops: list[np.ndarray] = []
-    widths: list[float] = []
+    widths: list = []
     if material.is_empty:
         return LayerLoops(loops, widths, 0)
-    eps = EDGE_EPS * w1
-    offs = []
-    d = 0.5 * w1 - eps
+    d = 0.5 * w1
+    bands = []
     while True:
         off = material.buffer(-d, quad_segs=QUAD_SEGS)
         if off.is_empty or off.area <= 0:
             break
-        offs.append((d, off))
+        t = 0.5 * THIN * w1                # opening: keeps the parts at least THIN beads wide
+        opened = off.buffer(-t, quad_segs=QUAD_SEGS).buffer(t, quad_segs=QUAD_SEGS)
+        thick = [p for p in shapely.get_parts(opened) if isinstance(p, Polygon) and p.area > 0]
+        if not thick:
+            break
+        for p in thick:
+            rings = _rings(p)
+            loops.extend(rings)
+            widths.extend([w1] * len(rings))
+            bands.append(p.boundary.buffer(0.5 * w1, quad_segs=QUAD_SEGS))
         d += w1
-    gaps = 0
     min_area = GAP_MIN_AREA * w1 * w1
-    for j, (dj, off) in enumerate(offs):
-        rings = _rings(off, w1)
-        loops.extend(rings)
-        widths.extend([w1] * len(rings))
-        inner = material.buffer(-(dj + 0.5 * w1 + eps), quad_segs=QUAD_SEGS)
-        if inner.is_empty or inner.area < min_area:
-            continue
-        if j + 1 < len(offs):
-            inner = inner.difference(offs[j + 1][1].buffer(0.5 * w1 + eps, quad_segs=QUAD_SEGS))
-        for p in shapely.get_parts(inner):
-            if isinstance(p, Polygon) and p.area >= min_area:
-                for path, wid in centre_paths(p, w1):
-                    loops.append(path)
-                    widths.append(wid)
-                    gaps += 1
-    # a material piece too thin for even the first loop: one bead along its middle
-    first = offs[0][1] if offs else Polygon()
-    rest = material.difference(first.buffer(0.5 * w1 + eps, quad_segs=QUAD_SEGS)) if offs else material
-    for p in shapely.get_parts(rest):
-        if isinstance(p, Polygon) and p.area >= min_area and p.buffer(-0.25 * w1).is_empty:
+    covered = shapely.union_all(bands) if bands else Polygon()
+    left = material.difference(covered) if bands else material
+    gaps = 0
+    for p in shapely.get_parts(left):
+        if isinstance(p, Polygon) and p.area >= min_area:
             for path, wid in centre_paths(p, w1):
                 loops.append(path)
                 widths.append(wid)
@@ -113,7 +106,7 @@ def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
 
 def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray]]:
     """Open paths along the middle of a strip narrower than a bead, with the bead width at
-    each point (twice the distance to the strip's edge, at most w1).
+    each point (twice the distance to the strip's edge, at most (1 + THIN)·w1: a bead squeezed a little wider).
 
     The middle is the strip's medial axis, taken from the Voronoi diagram of its densely
     sampled boundary: Voronoi edges whose ends lie inside the strip and at least
@@ -148,33 +141,36 @@ def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray
         return []
     keep_v = inside & (rad >= SPUR_FRACTION * rmax)
     rv = rv[keep_v[rv].all(axis=1)]
-    if len(rv) == 0:
-        return []
-    merged = shapely.line_merge(shapely.multilinestrings(shapely.linestrings(V[rv])))
     out = []
-    for line in shapely.get_parts(merged):
-        xy = shapely.get_coordinates(line)
-        if len(xy) < 2 or line.length < 0.5 * w1:
-            continue
-        r = shapely.distance(shapely.points(xy), strip.boundary)
-        out.append((xy, np.minimum(2.0 * r, w1)))
+    if len(rv):
+        merged = shapely.line_merge(shapely.multilinestrings(shapely.linestrings(V[rv])))
+        for line in shapely.get_parts(merged):
+            xy = shapely.get_coordinates(line)
+            if len(xy) < 2 or line.length < MIN_PATH * w1:
+                continue
+            r = shapely.distance(shapely.points(xy), strip.boundary)
+            out.append((xy, np.minimum(2.0 * r, (1.0 + THIN) * w1)))
+    if not out:
+        # a blob about a bead across: one short stroke through its widest point along its long axis
+        c = V[inside][np.argmax(rad[inside])]
+        xy = shapely.get_coordinates(strip.exterior)
+        d = xy - xy.mean(axis=0)
+        axis = np.linalg.svd(d, full_matrices=False)[2][0]
+        ext = float(np.ptp(d @ axis))
+        half = max(0.5 * (ext - 2.0 * rmax), 0.05 * w1)
+        seg = np.array([c - half * axis, c + half * axis])
+        out.append((seg, np.full(2, min(2.0 * rmax, (1.0 + THIN) * w1))))
     return out
 
 
-def _rings(geom: BaseGeometry, w1: float) -> list[np.ndarray]:
-    """Closed rings of the polygons of ``geom``; a polygon thinner than THIN·w1 gives only its
-    outer ring (it stands for one bead along its middle)."""
+def _rings(poly: Polygon) -> list[np.ndarray]:
+    """Closed rings (last point = first) of a polygon: outer counter-clockwise, holes clockwise."""
+    poly = orient(poly, 1.0)
     out = []
-    for poly in shapely.get_parts(geom):
-        if not isinstance(poly, Polygon) or poly.is_empty:
-            continue
-        poly = orient(poly, 1.0)
-        thin = 2.0 * poly.area / max(poly.length, 1e-12) < THIN * w1
-        rings = [poly.exterior] if thin else [poly.exterior, *poly.interiors]
-        for ring in rings:
-            xy = np.asarray(ring.coords)
-            if len(xy) >= 4 and ring.length > MIN_LOOP:
-                out.append(xy)
+    for ring in [poly.exterior, *poly.interiors]:
+        xy = np.asarray(ring.coords)
+        if len(xy) >= 4 and ring.length > MIN_LOOP:
+            out.append(xy)
     return out
 
 
