@@ -30,6 +30,8 @@ INSIDE_TOL = 0.05
 VOLUME_TOL = 0.03
 #: layers no bead fits in may hold at most this fraction of the part's volume
 UNPRINTABLE_FRACTION = 0.01
+#: a bead narrower than this fraction of the nozzle diameter is not a reliable bead
+MIN_BEAD = 0.75
 
 
 class NozzleTooLarge(ParameterError):
@@ -122,10 +124,11 @@ def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params:
                 worst_out = max(worst_out, float(shapely.distance(shapely.points(np.column_stack([x, y])[~inside]),
                                                                   h.material).max()))
         bead_area = float(np.sum(L_seg[sel] * 0.5 * (tp.width[sel] + w_prev[sel])))
-        per_layer.append({"index": i, "moves": int(len(sel)), "bead_area_ratio":
+        regular = int(np.count_nonzero(tp.width[sel] >= MIN_BEAD * params.nozzle_diameter))
+        per_layer.append({"index": i, "moves": int(len(sel)), "loop_moves": regular, "bead_area_ratio":
                           bead_area / h.material.area if h.material.area > 0 else None})
-    # material no bead fits in: a nozzle too large for the part's thinnest sections
-    empty = [i for i, pl in enumerate(per_layer) if pl["moves"] == 0 and hol.layers[i].material.area > 0]
+    # layers that hold no full bead (only gap fill, or nothing): a nozzle too large for the part
+    empty = [i for i, pl in enumerate(per_layer) if pl["loop_moves"] == 0 and hol.layers[i].material.area > 0]
     if empty:
         lost = sum(layers[i].volume - hollow_volume(layers[i], prev[i][0], prev[i][1], hol.layers[i].hollow)
                    for i in empty)
@@ -134,7 +137,7 @@ def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params:
             widths = [2 * inradius(hol.layers[i].material) for i in empty]
             raise NozzleTooLarge(
                 f"nozzle_diameter {params.nozzle_diameter:g} mm is too large for this part: {len(empty)} layers "
-                f"(first {empty[0]}, last {empty[-1]}) are narrower than one bead (widest inscribed circle "
+                f"(first {empty[0]}, last {empty[-1]}) hold no bead at least {MIN_BEAD:g} of the nozzle wide (widest inscribed circle "
                 f"{max(widths):.3f} mm) and would not be printed ({100 * lost / total:.1f} % of the volume)",
                 field="nozzle_diameter", layers=empty[:50])
     if worst_out > INSIDE_TOL:
