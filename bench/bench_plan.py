@@ -106,21 +106,22 @@ def main() -> int:
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
           f"numpy/scipy/trimesh {'/'.join(vers)}, PrusaSlicer {prusa or 'n/a'}, date {time.strftime('%Y-%m-%d')}")
     print()
-    print("| mesh | faces | layers | intake s | skeleton s | sequence s | verify s | artefacts s | plan total s | peak RSS MB | PrusaSlicer s | ratio |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    stages = ("intake", "skeleton", "sequence", "verify", "hollow", "toolpath", "programs", "previews")
+    print("| mesh | faces | layers | " + " | ".join(f"{k} s" for k in stages)
+          + " | plan total s | peak RSS MB | PrusaSlicer s | ratio |")
+    print("|---|---|---|" + "---|" * len(stages) + "---|---|---|---|")
     for name, faces, plan, prusa in rows:
         if "error" in plan:
-            print(f"| {name} | {faces} | failed: {plan['error'][:80]} | | | | | | {plan['wall']:.1f} | | "
-                  f"{prusa.get('wall', float('nan')):.1f} | |")
+            print(f"| {name} | {faces} | failed: {plan['error'][:80]} |" + " |" * len(stages)
+                  + f" {plan['wall']:.1f} | | {prusa.get('wall', float('nan')):.1f} | |")
             continue
         t = plan["timings"]
         core = sum(t[k]["seconds"] for k in ("intake", "skeleton", "sequence"))
         pw = prusa.get("wall")
-        ratio = f"{core / pw:.2f}" if pw else "n/a"
-        print(f"| {name} | {faces} | {plan['layers']} | {t['intake']['seconds']:.2f} | {t['skeleton']['seconds']:.2f} | "
-              f"{t['sequence']['seconds']:.2f} | {t['verify']['seconds']:.2f} | {t['artefacts']['seconds']:.2f} | "
-              f"{plan['wall']:.2f} | {max(v['peak_rss_mb'] for v in t.values()):.0f} | "
-              f"{pw if pw is None else round(pw, 2)} | {ratio} |")
+        ratio = f"{core / pw:.2f}" if pw else "n/a"       # planner core (to layers) against PrusaSlicer slicing
+        cells = " | ".join(f"{t[k]['seconds']:.2f}" if k in t else "" for k in stages)
+        print(f"| {name} | {faces} | {plan['layers']} | {cells} | {plan['wall']:.2f} | "
+              f"{max(v['peak_rss_mb'] for v in t.values()):.0f} | {pw if pw is None else round(pw, 2)} | {ratio} |")
     return 0
 
 

@@ -26,7 +26,7 @@ class SupportCone:
         self.bound = -np.sin(np.radians(self.alpha_deg))
 
     @classmethod
-    def from_facets(cls, normals: np.ndarray, alpha_deg: float, margin_deg: float = 0.0) -> "SupportCone":
+    def from_facets(cls, normals: np.ndarray, alpha_deg: float, margin_deg: float = 0.0) -> SupportCone:
         n = np.asarray(normals, float).reshape(-1, 3)
         if len(n):
             n = np.unique(np.round(n, 9), axis=0)       # identical normals give identical caps

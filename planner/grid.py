@@ -25,7 +25,7 @@ class FaceGrid:
     cross_sum: np.ndarray     # (c, 3)
 
     @classmethod
-    def build(cls, part: Part, cell: float | None = None) -> "FaceGrid":
+    def build(cls, part: Part, cell: float | None = None) -> FaceGrid:
         lo, hi = part.bounds
         ext = np.maximum(hi - lo, 1e-9)
         if cell is None:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import hashlib
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 import trimesh
@@ -44,12 +44,12 @@ class Intake:
         return self.report.get("warnings", [])
 
 
-def intake_file(path: str, params: Optional[PlanParams] = None) -> Intake:
+def intake_file(path: str, params: PlanParams | None = None) -> Intake:
     raw, data = read_mesh(path)
     return intake_raw(raw, hashlib.sha256(data).hexdigest(), params or PlanParams(), source=str(path))
 
 
-def intake_bytes(data: bytes, name: str, params: Optional[PlanParams] = None) -> Intake:
+def intake_bytes(data: bytes, name: str, params: PlanParams | None = None) -> Intake:
     raw = read_mesh_bytes(data, name)
     return intake_raw(raw, hashlib.sha256(data).hexdigest(), params or PlanParams(), source=name)
 

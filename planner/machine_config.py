@@ -10,7 +10,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
-from typing import Any, Literal, Optional
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
@@ -29,10 +29,10 @@ class AcMachineConfig(BaseModel):
     c_center: Vec3 = Field((0.0, 0.0, 0.0), description="a point on the C axis at A = 0, machine frame, mm")
     plate_origin: Vec3 = Field((0.0, 0.0, 0.0), description="machine position of the plate origin at A = C = 0, mm")
     a_limits: tuple[float, float] = Field((-120.0, 120.0), description="degrees")
-    c_limits: Optional[tuple[float, float]] = Field(None, description="degrees; None: continuous")
+    c_limits: tuple[float, float] | None = Field(None, description="degrees; None: continuous")
 
     @model_validator(mode="after")
-    def _valid_machine(self) -> "AcMachineConfig":
+    def _valid_machine(self) -> AcMachineConfig:
         from .errors import PlanError
         try:
             self.build()
@@ -57,7 +57,7 @@ class NozzleModel(BaseModel):
     cylinder_height: float = Field(50.0, gt=0, description="mm")
 
     @model_validator(mode="after")
-    def _cone_fits(self) -> "NozzleModel":
+    def _cone_fits(self) -> NozzleModel:
         if self.cone_height * math.tan(math.radians(self.cone_half_angle)) > self.cylinder_radius + 1e-9:
             raise ValueError("the nozzle cone is wider than the cylinder above it")
         return self
@@ -83,7 +83,7 @@ class Ur5Calibration(BaseModel):
     q_start: tuple[float, float, float, float, float, float] = Field(
         (-math.pi / 2, -math.pi / 2, math.pi / 2, -math.pi / 2, -math.pi / 2, 0.0),
         description="joint values the program starts from, rad")
-    joint_limits: Optional[list[tuple[float, float]]] = Field(None, description="per joint [lo, hi] rad; default ±2π")
+    joint_limits: list[tuple[float, float]] | None = Field(None, description="per joint [lo, hi] rad; default ±2π")
     min_wrist: float = Field(0.05, ge=0, lt=1, description="smallest |sin q5| allowed")
     min_elbow: float = Field(0.05, ge=0, lt=1, description="smallest |sin q3| allowed")
     min_shoulder_mm: float = Field(20.0, ge=0, description="smallest distance of the wrist from the base axis, mm")
@@ -99,7 +99,7 @@ class MachineConfig(BaseModel):
     programs: tuple[Literal["gcode", "ur5"], ...] = Field(("gcode", "ur5"), description="programs to write")
 
     @classmethod
-    def from_mapping(cls, values: dict[str, Any]) -> "MachineConfig":
+    def from_mapping(cls, values: dict[str, Any]) -> MachineConfig:
         try:
             return cls.model_validate(values)
         except ValidationError as exc:
@@ -107,7 +107,7 @@ class MachineConfig(BaseModel):
             raise ParameterError("invalid machine configuration: " + "; ".join(parts)) from None
 
     @classmethod
-    def from_file(cls, path: str | Path | None) -> "MachineConfig":
+    def from_file(cls, path: str | Path | None) -> MachineConfig:
         if path is None:
             return cls()
         try:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any, Literal, Optional
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
@@ -24,14 +24,14 @@ class PlanParams(BaseModel):
     # --- process (spec §3a) ---
     nozzle_diameter: float = Field(0.4, gt=0, le=5, description="R0, mm; bead width w1 = R0")
     filament_diameter: float = Field(1.75, gt=0, le=5, description="mm; r_m is half of it")
-    layer_thickness_min: Optional[float] = Field(None, gt=0, description="k_min, mm (default 0.1·R0)")
-    layer_thickness_max: Optional[float] = Field(None, gt=0, description="k_max, mm (default 0.9·R0)")
+    layer_thickness_min: float | None = Field(None, gt=0, description="k_min, mm (default 0.1·R0)")
+    layer_thickness_max: float | None = Field(None, gt=0, description="k_max, mm (default 0.9·R0)")
     overhang_angle: float = Field(45.0, gt=0, lt=90, description="alpha, degrees")
     overhang_margin: float = Field(0.0, ge=0, lt=45, description="degrees kept clear of alpha")
-    min_wall: Optional[float] = Field(None, gt=0, description="l_L, mm (default R0)")
+    min_wall: float | None = Field(None, gt=0, description="l_L, mm (default R0)")
     shell_thickness: float = Field(0.8, gt=0, description="solid roof and floor, mm")
     hollow_mode: Literal["paper", "maximal", "solid"] = "paper"
-    geodesic_threshold: Optional[float] = Field(None, gt=0, description="radius of N(S0), mm (default k_max)")
+    geodesic_threshold: float | None = Field(None, gt=0, description="radius of N(S0), mm (default k_max)")
     max_tilt: float = Field(90.0, gt=0, le=90, description="largest angle of a build direction from +Z, degrees")
     clearance: float = Field(5.0, gt=0, description="retract distance along n before a rotation, mm")
     print_speed: float = Field(20.0, gt=0, description="mm/s")
@@ -39,7 +39,7 @@ class PlanParams(BaseModel):
 
     # --- intake ---
     units: Units = Field("mm", description="unit of the file's coordinates")
-    rotation: Optional[list[float]] = Field(
+    rotation: list[float] | None = Field(
         None, description="explicit orientation: [rx, ry, rz] degrees (XYZ Euler) or a 3x3 row-major matrix (9 numbers)")
     build_volume: tuple[float, float, float] = Field((500.0, 500.0, 500.0), description="x, y, z extent, mm")
     max_faces: int = Field(2_000_000, gt=0, description="larger meshes are rejected")
@@ -56,7 +56,7 @@ class PlanParams(BaseModel):
 
     @field_validator("rotation")
     @classmethod
-    def _rotation_shape(cls, v: Optional[list[float]]) -> Optional[list[float]]:
+    def _rotation_shape(cls, v: list[float] | None) -> list[float] | None:
         if v is not None and len(v) not in (3, 9):
             raise ValueError("rotation takes 3 Euler angles (degrees) or 9 matrix entries")
         return v
@@ -69,7 +69,7 @@ class PlanParams(BaseModel):
         return v
 
     @model_validator(mode="after")
-    def _consistent(self) -> "PlanParams":
+    def _consistent(self) -> PlanParams:
         r0 = self.nozzle_diameter
         kmin = self.layer_thickness_min if self.layer_thickness_min is not None else 0.1 * r0
         kmax = self.layer_thickness_max if self.layer_thickness_max is not None else 0.9 * r0
@@ -102,7 +102,7 @@ class PlanParams(BaseModel):
     def unit_scale(self) -> float:
         return UNIT_SCALE[self.units]
 
-    def resolved(self) -> "PlanParams":
+    def resolved(self) -> PlanParams:
         """A copy with every defaulted field written out (what artefacts record)."""
         return self.model_copy(update=dict(
             layer_thickness_min=self.k_min, layer_thickness_max=self.k_max,
@@ -110,7 +110,7 @@ class PlanParams(BaseModel):
 
     # construction helpers ---------------------------------------------------------
     @classmethod
-    def from_mapping(cls, values: dict[str, Any]) -> "PlanParams":
+    def from_mapping(cls, values: dict[str, Any]) -> PlanParams:
         """Validate, turning pydantic's errors into one :class:`ParameterError` naming the fields."""
         try:
             return cls.model_validate(values)
@@ -118,7 +118,7 @@ class PlanParams(BaseModel):
             raise ParameterError(_describe(exc), errors=_errors(exc)) from None
 
     @classmethod
-    def from_cli(cls, pairs: list[str], params_file: Optional[str] = None) -> "PlanParams":
+    def from_cli(cls, pairs: list[str], params_file: str | None = None) -> PlanParams:
         """Build from ``--params FILE`` (JSON) and ``--param k=v`` pairs (later wins).
 
         Values are parsed as JSON where possible (``0.3``, ``true``, ``[0,0,90]``), else

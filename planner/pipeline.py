@@ -10,9 +10,9 @@ import math
 import os
 import resource
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Optional
 
 import numpy as np
 
@@ -20,18 +20,17 @@ from . import artefacts
 from .constants import SCHEMA_REPORT
 from .errors import PlanError
 from .gcode import write_gcode
-from .hollow import HollowResult, hollow_layers
+from .hollow import APEX_AREA, HollowResult, hollow_layers
+from .intake import Intake, intake_file
 from .machine_config import MachineConfig
-from .self_check import check_toolpath, verify_hollow
+from .params import PlanParams
 from .previews import render_previews
-from .hollow import APEX_AREA
+from .self_check import check_toolpath, verify_hollow
+from .sequence import Layer, plan_sequence
+from .skeleton import Skeleton, extract_skeleton
 from .toolpath import filament_mass, plan_toolpath, print_time
 from .toolpath_io import write_toolpath
 from .ur5_program import build_ur5_program, write_ur5_program
-from .intake import Intake, intake_file
-from .params import PlanParams
-from .sequence import Layer, plan_sequence
-from .skeleton import Skeleton, extract_skeleton
 from .verify import verify_layers
 
 StageProgress = Callable[[str, float, str], None]
@@ -52,8 +51,8 @@ def _peak_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
-def plan_file(mesh_path: str | Path, out_dir: str | Path, params: Optional[PlanParams] = None,
-              progress: Optional[StageProgress] = None, machine: Optional[MachineConfig] = None) -> PlanResult:
+def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | None = None,
+              progress: StageProgress | None = None, machine: MachineConfig | None = None) -> PlanResult:
     """Plan a mesh file and write every artefact into ``out_dir``.
 
     On a planning error (bad input, infeasible sequence, failed preflight) ``report.json`` is

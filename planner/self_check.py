@@ -137,7 +137,8 @@ def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params:
             widths = [2 * inradius(hol.layers[i].material) for i in empty]
             raise NozzleTooLarge(
                 f"nozzle_diameter {params.nozzle_diameter:g} mm is too large for this part: {len(empty)} layers "
-                f"(first {empty[0]}, last {empty[-1]}) hold no bead at least {MIN_BEAD:g} of the nozzle wide (widest inscribed circle "
+                f"(first {empty[0]}, last {empty[-1]}) hold no bead at least {MIN_BEAD:g} of the nozzle wide "
+                f"(widest inscribed circle "
                 f"{max(widths):.3f} mm) and would not be printed ({100 * lost / total:.1f} % of the volume)",
                 field="nozzle_diameter", layers=empty[:50])
     if worst_out > INSIDE_TOL:

@@ -31,8 +31,8 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable, Optional
 
 import numpy as np
 from scipy.optimize import linprog
@@ -114,7 +114,7 @@ class _Cuts:
 
 
 def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
-                  progress: Optional[ProgressFn] = None) -> SequenceResult:
+                  progress: ProgressFn | None = None) -> SequenceResult:
     p = params
     kmin, kmax = p.k_min, p.k_max
     alpha_eff = p.overhang_angle - p.overhang_margin

@@ -84,12 +84,12 @@ class Toolpath:
         return len(self.pos)
 
     @classmethod
-    def empty(cls) -> "Toolpath":
+    def empty(cls) -> Toolpath:
         z = np.zeros(0)
         return cls(np.zeros((0, 3)), np.zeros((0, 3)), z, z, z, z, z, z)
 
     @classmethod
-    def concat(cls, parts: list["Toolpath"], meta: dict | None = None) -> "Toolpath":
+    def concat(cls, parts: list[Toolpath], meta: dict | None = None) -> Toolpath:
         if not parts:
             return cls.empty()
         return cls(**{a: np.concatenate([getattr(p, a) for p in parts]) for a in ARRAYS}, meta=dict(meta or {}))
