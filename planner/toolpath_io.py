@@ -37,7 +37,7 @@ COLUMNS = {
     "thickness": "(m,) local build thickness k at the end of the move, mm (0 off the layer)",
     "feed": "(m,) tool-tip speed relative to the part, mm/s",
     "e": "(m,) filament fed during the move, mm (Eq. 14); 0 unless print",
-    "width": "(m,) bead width of the move, mm (w1; narrower on gap fill)",
+    "width": "(m,) bead width at the end of the move, mm (w1 on loops; gap fill: the strip's width, up to 1.25 w1)",
 }
 
 

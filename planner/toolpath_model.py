@@ -50,8 +50,9 @@ class Toolpath:
     thickness : (m,) float64, local build thickness k at the move's end (0 where undefined), mm
     feed      : (m,) float64, tool-tip speed relative to the part, mm/s
     e         : (m,) float64, filament fed during the move, mm (Eq. 14; 0 unless PRINT)
-    width     : (m,) float64, bead width w1 of the move, mm: the nozzle diameter, narrower only
-                on gap-fill loops that close a core thinner than a bead (default: ``meta["bead_width"]``)
+    width     : (m,) float64, bead width at the move's end, mm: the nozzle diameter w1 on the
+                contour-parallel loops; on gap-fill paths the width of the strip they fill, from
+                (nearly) 0 up to 1.25·w1 (default: ``meta["bead_width"]``)
     """
 
     pos: np.ndarray
