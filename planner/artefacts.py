@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 import shapely
+from shapely.geometry import Polygon
 from shapely.geometry.polygon import orient
 
 from .constants import SCHEMA_INTAKE, SCHEMA_LAYERS, SCHEMA_SKELETON
@@ -23,6 +24,8 @@ from .sequence import Layer
 from .skeleton import Skeleton
 
 DIGITS = 7
+#: polygons are snapped to this grid (mm) before they are written
+SNAP = 1e-6
 
 
 def _r(a) -> Any:
@@ -48,27 +51,43 @@ def skeleton_doc(sk: Skeleton) -> dict:
 
 def geometry_3d(geom, origin, normal) -> list[dict]:
     """A 2-D shapely (multi)polygon of a layer's plane frame as spec §3b loops in 3-D
-    (outer counter-clockwise, holes clockwise seen from +normal, first point not repeated)."""
+    (outer counter-clockwise, holes clockwise seen from +normal, first point not repeated).
+
+    The geometry is snapped to ``SNAP`` mm first, and every entry is one valid polygon even
+    for a reader that rebuilds it with ``Polygon(outer, holes).buffer(0)``: a polygon whose
+    holes touch its shell is written as the pieces that repair gives."""
     if geom is None or geom.is_empty:
         return []
     u, v = plane_frame(normal)
     o = np.asarray(origin, float)
+    lift = lambda xy: _r(o + xy[:, :1] * u + xy[:, 1:2] * v)
     out = []
-    for poly in shapely.get_parts(geom):
+    polys = list(shapely.get_parts(shapely.set_precision(geom, SNAP)))
+    while polys:
+        poly = polys.pop(0)
         if poly.geom_type != "Polygon" or poly.area <= 0:
             continue
         poly = orient(poly, 1.0)
-        lift = lambda ring: _r(o + np.asarray(ring.coords)[:-1, :1] * u + np.asarray(ring.coords)[:-1, 1:2] * v)
-        out.append({"outer": lift(poly.exterior), "holes": [lift(h) for h in poly.interiors]})
+        rings = [np.asarray(poly.exterior.coords)[:-1]] + [np.asarray(h.coords)[:-1] for h in poly.interiors]
+        rebuilt = Polygon(rings[0], rings[1:]).buffer(0)
+        if rebuilt.geom_type != "Polygon":
+            polys[:0] = [p for p in shapely.get_parts(rebuilt) if p.area > 0]
+            continue
+        out.append({"outer": lift(rings[0]), "holes": [lift(h) for h in rings[1:]]})
     return out
 
 
-def layers_doc(intake: Intake, params: PlanParams, layers: list[Layer], materials: list | None = None) -> dict:
-    """``materials[i]``: M(S) of layer i as a 2-D shapely geometry (None: solid, M = R)."""
+def layers_doc(intake: Intake, params: PlanParams, layers: list[Layer], materials: list | None = None,
+               regions: list | None = None) -> dict:
+    """``materials[i]``: M(S) of layer i as a 2-D shapely geometry (None: solid, M = R);
+    ``regions[i]``: R(S) as the valid 2-D geometry the hollowing used (None: the section's loops)."""
     part = intake.part
     out = []
     for j, L in enumerate(layers):
-        region = [{"outer": _r(p["outer"]), "holes": [_r(h) for h in p["holes"]]} for p in L.region_3d()]
+        if regions is not None and regions[j] is not None:
+            region = geometry_3d(regions[j], L.origin, L.normal)
+        else:
+            region = [{"outer": _r(p["outer"]), "holes": [_r(h) for h in p["holes"]]} for p in L.region_3d()]
         material = region if materials is None or materials[j] is None else geometry_3d(materials[j], L.origin, L.normal)
         out.append({
             "index": L.index,

@@ -46,12 +46,18 @@ from .sequence import Layer
 
 #: the apex allowance: overlap area below this fraction of Γ_r(S) (check_plan allows 1e-3)
 APEX_AREA = 2e-4
+#: overlaps below this area (mm²) are numerical residue whatever the size of Γ_r
+APEX_FLOOR = 1e-9
+#: the maximal hollow keeps this far (mm) from Γ_r, so Boolean residue never overlaps it
+CLEAR = 1e-5
 #: resolution of the bisection on the offset l0 (mm)
 OFFSET_RESOLUTION = 2e-3
 #: regions are simplified by this much (mm) before the offsets of the bisection
 SIMPLIFY = 2e-3
 #: pieces of hollow or material smaller than this (mm²) are dropped as numerical dust
 DUST_AREA = 1e-4
+#: coordinates of regions are snapped to this grid (mm) so Booleans stay robust
+GRID = 1e-7
 #: hollow slits narrower than twice this (mm) are closed (material gains at most this much)
 SLIT = 2e-3
 #: segments per quarter circle in polygon offsets
@@ -97,7 +103,7 @@ def layer_region(L: Layer) -> BaseGeometry:
     """R(S) as one valid shapely geometry in the layer's frame."""
     polys = [p.to_shapely() for p in L.polygons]
     g = shapely.union_all([shapely.make_valid(p) for p in polys]) if polys else EMPTY
-    return _polygonal(g)
+    return _polygonal(shapely.set_precision(_polygonal(g), GRID))
 
 
 def _polygonal(g: BaseGeometry) -> BaseGeometry:
@@ -108,6 +114,36 @@ def _polygonal(g: BaseGeometry) -> BaseGeometry:
         return g
     parts = [p for p in shapely.get_parts(g) if isinstance(p, (Polygon, MultiPolygon))]
     return shapely.union_all(parts) if parts else EMPTY
+
+
+def _overlay(name: str, a: BaseGeometry, b: BaseGeometry) -> BaseGeometry:
+    """shapely's ``name`` overlay (intersection, difference, union) of a and b; on a GEOS
+    topology error it is redone on repaired inputs with snap-rounding to ``GRID`` (then 10× and
+    100× coarser): points move by at most that grid, far below any printed feature."""
+    fn = getattr(shapely, name)
+    try:
+        return _polygonal(fn(a, b))
+    except shapely.errors.GEOSException:
+        pass
+    a, b = shapely.make_valid(a), shapely.make_valid(b)
+    for grid in (GRID, 10 * GRID, 100 * GRID):
+        try:
+            return _polygonal(fn(a, b, grid_size=grid))
+        except shapely.errors.GEOSException:
+            continue
+    return _polygonal(fn(a.buffer(0), b.buffer(0), grid_size=1000 * GRID))
+
+
+def _isect(a, b):
+    return _overlay("intersection", a, b)
+
+
+def _diff(a, b):
+    return _overlay("difference", a, b)
+
+
+def _union(a, b):
+    return _overlay("union", a, b)
 
 
 def _drop_dust(g: BaseGeometry, min_area: float = DUST_AREA) -> BaseGeometry:
@@ -144,18 +180,21 @@ def gamma_r(upper: Layer, material: BaseGeometry, r: float, lower_origin, lower_
     if material.is_empty:
         return EMPTY
     g = affinity.affine_transform(material, projection_affine(upper, lower_origin, lower_normal))
-    return _polygonal(g.buffer(-r, quad_segs=QUAD_SEGS)) if r > 0 else g
+    g = _polygonal(g.buffer(-r, quad_segs=QUAD_SEGS)) if r > 0 else g
+    # simplified and grown by the same tolerance: a superset of Γ_r with few vertices, so the
+    # hollows below do not accumulate the vertices of every Boolean above them
+    return _polygonal(g.simplify(SIMPLIFY).buffer(SIMPLIFY, quad_segs=QUAD_SEGS)) if not g.is_empty else g
 
 
 def overlap_ok(hollow: BaseGeometry, gam: BaseGeometry, r: float) -> tuple[bool, float]:
     """Eq. 10 with the apex allowance: (supported?, overlap area mm²)."""
     if hollow.is_empty or gam.is_empty:
         return True, 0.0
-    ov = _polygonal(hollow.intersection(gam))
+    ov = _isect(hollow, gam)
     a = ov.area
     if a <= 1e-12:
         return True, 0.0
-    ok = a <= APEX_AREA * gam.area and ov.buffer(-r, quad_segs=QUAD_SEGS).is_empty
+    ok = a <= max(APEX_AREA * gam.area, APEX_FLOOR) and ov.buffer(-r, quad_segs=QUAD_SEGS).is_empty
     return ok, a
 
 
@@ -171,27 +210,22 @@ def inradius(region: BaseGeometry) -> float:
     return best
 
 
-def paper_offset(region: BaseGeometry, gam: BaseGeometry, r: float, l_low: float, l_up: float,
+def paper_offset(uniform, gam: BaseGeometry, r: float, l_low: float, l_up: float,
                  guess: float | None = None) -> tuple[float | None, BaseGeometry]:
     """Eq. 12: the smallest l0 ∈ [l_L, l_U] with the layer above supported (bisection).
 
-    The hollow shrinks monotonically with l0, so support is monotone in l0 and bisection is
-    exact to ``OFFSET_RESOLUTION``. Offsets are taken of the region simplified by
-    ``SIMPLIFY`` mm and deepened by the same amount, so the hollow stays inside the true
-    offset. ``guess`` (the previous layer's l0) brackets the search. Returns (l0, hollow) or
-    (None, EMPTY) when no such l0 leaves a hollow.
+    ``uniform(l)`` is the hollow for offset l (already clipped to the part's slab); it shrinks
+    monotonically with l, so support is monotone in l0 and bisection is exact to
+    ``OFFSET_RESOLUTION``. ``guess`` (the previous layer's l0) brackets the search. Returns
+    (l0, hollow) or (None, EMPTY) when no such l0 leaves a hollow.
     """
     if l_up <= l_low:
         return None, EMPTY
-    simple = region.simplify(SIMPLIFY)
-
-    def hollow_at(l: float) -> BaseGeometry:
-        return _drop_dust(simple.buffer(-(l + SIMPLIFY), quad_segs=QUAD_SEGS))
 
     def good(h: BaseGeometry) -> bool:
         return h.is_empty or overlap_ok(h, gam, r)[0]
 
-    h = hollow_at(l_low)
+    h = uniform(l_low)
     if h.is_empty:
         return None, EMPTY
     if good(h):
@@ -200,20 +234,97 @@ def paper_offset(region: BaseGeometry, gam: BaseGeometry, r: float, l_low: float
     if guess is not None and lo < guess < hi:
         step = 8 * OFFSET_RESOLUTION      # bracket around the previous layer's offset
         a, b = max(lo, guess - step), min(hi, guess + step)
-        if a > lo and not good(hollow_at(a)):
+        if a > lo and not good(uniform(a)):
             lo = a
-        if good(hollow_at(b)):
+        if good(uniform(b)):
             hi = b
-            if a > l_low and good(hollow_at(a)):
+            if a > l_low and good(uniform(a)):
                 hi = a
     while hi - lo > OFFSET_RESOLUTION:
         mid = 0.5 * (lo + hi)
-        if good(hollow_at(mid)):
+        if good(uniform(mid)):
             hi = mid
         else:
             lo = mid
-    h = hollow_at(hi)
+    h = uniform(hi)
     return (hi, h) if not h.is_empty else (None, EMPTY)
+
+
+@dataclass
+class _Section:
+    """A layer's region with the part of its boundary that is real surface (2-D, layer frame).
+
+    ``virtual`` holds the boundary segments lying on the virtual caps of an open rim: the
+    hollow may reach them (no wall, no roof there)."""
+
+    region: BaseGeometry
+    simple: BaseGeometry
+    real: BaseGeometry            # boundary lines on real faces
+    virtual: BaseGeometry         # boundary lines on virtual cap faces (empty for a closed part)
+    size: float                   # diagonal of the region's bounding box (mm)
+
+    def wall(self, l: float) -> BaseGeometry:
+        """Points of the region within l of its real boundary (the uniform wall)."""
+        if self.virtual.is_empty:
+            return _diff(self.region, self.region.buffer(-l, quad_segs=QUAD_SEGS))
+        return _isect(self.real.buffer(l, quad_segs=QUAD_SEGS), self.region)
+
+    def uniform(self, l: float) -> BaseGeometry:
+        """The paper's uniform hollow: the region offset inwards by l from its real boundary
+        (on the simplified region, deepened by the simplification tolerance)."""
+        if self.virtual.is_empty:
+            return _drop_dust(self.simple.buffer(-(l + SIMPLIFY), quad_segs=QUAD_SEGS))
+        return _drop_dust(_diff(self.simple, self.real.buffer(l + SIMPLIFY, quad_segs=QUAD_SEGS)))
+
+    def inner(self, l: float) -> BaseGeometry:
+        """Where a hollow may be as seen from this layer: the region minus its wall of l,
+        extended across virtual boundaries (outside an open rim is open air, not wall)."""
+        ext = self.region
+        if not self.virtual.is_empty:
+            ext = _union(ext, self.virtual.buffer(self.size, quad_segs=QUAD_SEGS))
+            return _diff(ext, self.real.buffer(l, quad_segs=QUAD_SEGS))
+        return _polygonal(self.region.buffer(-l, quad_segs=QUAD_SEGS))
+
+
+def _section(part: Part, L: Layer, region: BaseGeometry) -> _Section:
+    from .section import section_segments
+    lines = EMPTY
+    if part.virtual.any():
+        seg = section_segments(part, L.origin, L.normal)
+        virt = part.virtual[seg.faces]
+        if virt.any():
+            u, v = plane_frame(L.normal)
+            a, b = seg.a[virt] - L.origin, seg.b[virt] - L.origin
+            ab = np.stack([np.column_stack([a @ u, a @ v]), np.column_stack([b @ u, b @ v])], axis=1)
+            lines = shapely.multilinestrings(shapely.linestrings(ab))
+    boundary = region.boundary
+    real = boundary if lines.is_empty else boundary.difference(lines.buffer(1e-6))
+    x0, y0, x1, y1 = region.bounds if not region.is_empty else (0, 0, 0, 0)
+    return _Section(region=region, simple=region.simplify(SIMPLIFY), real=real, virtual=lines,
+                    size=float(math.hypot(x1 - x0, y1 - y0)))
+
+
+def _inverse_affine(m: list[float]) -> list[float]:
+    a, b, d, e, xo, yo = m
+    A = np.linalg.inv(np.array([[a, b], [d, e]]))
+    t = -A @ np.array([xo, yo])
+    return [A[0, 0], A[0, 1], A[1, 0], A[1, 1], t[0], t[1]]
+
+
+def containment(secs: list[_Section], layers: list[Layer], i: int, wall: float) -> BaseGeometry:
+    """C_i: where layer i's hollow may lie so that its prism stays inside the part — under the
+    region of the layer above and over the region of the layer below, each less a wall of
+    ``wall`` mm along their real boundaries (2-D, layer i's frame)."""
+    C = secs[i].region
+    if i + 1 < len(layers):
+        up = secs[i + 1].inner(wall)
+        up = affinity.affine_transform(up, projection_affine(layers[i + 1], layers[i].origin, layers[i].normal))
+        C = _isect(C, up)
+    if i > 0:
+        down = secs[i - 1].inner(wall)
+        m = projection_affine(layers[i], layers[i - 1].origin, layers[i - 1].normal)
+        C = _isect(C, affinity.affine_transform(down, _inverse_affine(m)))
+    return _polygonal(C)
 
 
 def printable(region: BaseGeometry, material: BaseGeometry, bead: float) -> BaseGeometry:
@@ -222,11 +333,11 @@ def printable(region: BaseGeometry, material: BaseGeometry, bead: float) -> Base
         return material
     half = 0.5 * bead
     core = material.buffer(-half * 0.999, quad_segs=QUAD_SEGS).buffer(half * 0.999, quad_segs=QUAD_SEGS)
-    thin = _drop_dust(material.difference(core), DUST_AREA)
+    thin = _drop_dust(_diff(material, core), DUST_AREA)
     if thin.is_empty:
         return material
-    grown = thin.buffer(half, quad_segs=QUAD_SEGS).intersection(region)
-    return _polygonal(material.union(grown))
+    grown = _isect(thin.buffer(half, quad_segs=QUAD_SEGS), region)
+    return _union(material, grown)
 
 
 def shell_counts(layers: list[Layer], shell: float, closed: bool) -> tuple[int, int]:
@@ -248,6 +359,7 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> Hollow
     l_low = params.l_low
     n = len(layers)
     regions = [layer_region(L) for L in layers]
+    secs = [_section(part, L, R) for L, R in zip(layers, regions)]
     floor, roof = shell_counts(layers, params.shell_thickness, closed)
     if mode != "solid" and floor + roof >= n:
         height = float(sum(L.k_min for L in layers))
@@ -274,28 +386,36 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> Hollow
         offset = None
         H = EMPTY
         if not solid:
-            l_up = inradius(R)
-            offset, H = paper_offset(R, gam, r_up, l_low, l_up, guess=last_offset)
+            sec = secs[i]
+            C = containment(secs, layers, i, l_low)
+            l_up = inradius(R) if sec.virtual.is_empty else sec.size
+            offset, H = paper_offset(lambda l: _drop_dust(_isect(sec.uniform(l), C)),
+                                     gam, r_up, l_low, l_up,
+                                     guess=last_offset)
             last_offset = offset
             stats["bisections"] += 1
             if mode == "maximal":
-                A = _drop_dust(R.buffer(-l_low, quad_segs=QUAD_SEGS).difference(gam) if not gam.is_empty
-                               else R.buffer(-l_low, quad_segs=QUAD_SEGS))
-                H = _drop_dust(A.union(H)) if not H.is_empty else A
+                A = _isect(sec.uniform(l_low), C)
+                if not gam.is_empty:
+                    A = _diff(A, gam.buffer(CLEAR, quad_segs=QUAD_SEGS))
+                A = _drop_dust(A)
+                H = _drop_dust(_union(A, H)) if not H.is_empty else A
             if H.is_empty:
                 solid = "unsupported"
                 stats["unsupported_solid"] += 1
-        M = R if H.is_empty else _polygonal(R.difference(H))
+        M = R if H.is_empty else _diff(R, H)
         if not H.is_empty:
             # close hair-line slits of hollow inside the material (Boolean artefacts)
-            M = _polygonal(M.buffer(SLIT, quad_segs=QUAD_SEGS).buffer(-SLIT, quad_segs=QUAD_SEGS).intersection(R))
+            M = _isect(M.buffer(SLIT, quad_segs=QUAD_SEGS).buffer(-SLIT, quad_segs=QUAD_SEGS), R)
             M2 = printable(R, M, bead)
             if M2 is not M:
                 stats["widened_layers"] += 1
             M = M2
-            H = _drop_dust(R.difference(M))
+            H = _drop_dust(_diff(R, M))
             if H.is_empty:
                 M = R
+        M = _polygonal(shapely.set_precision(M, GRID))
+        H = _drop_dust(shapely.set_precision(H, GRID)) if not H.is_empty else H
         ok, ov = overlap_ok(H, gam, r_up)
         out[i] = HollowLayer(region=R, material=M, hollow=H, offset=offset, r=r, solid=solid,
                              support_overlap=ov, extras={"supported": ok})

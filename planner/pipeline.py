@@ -102,7 +102,8 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         hcheck = verify_hollow(layers, hol, params)
         done("hollow", t, f"{params.hollow_mode}: {100 * hcheck['hollow_volume'] / intake.part.volume:.1f} % hollow, "
                           f"floor {hol.floor_layers}, roof {hol.roof_layers} layers")
-        layers_doc = artefacts.layers_doc(intake, params, layers, [h.material for h in hol.layers])
+        layers_doc = artefacts.layers_doc(intake, params, layers, [h.material for h in hol.layers],
+                                          [h.region for h in hol.layers])
         files["layers"] = _write(out, "layers", layers_doc)
 
         t = stage("toolpath")

@@ -43,6 +43,10 @@ GAP_MIN_AREA = 0.1
 THIN = 0.25
 #: medial-axis vertices nearer the edge than this fraction of the largest half-width are spurs
 SPUR_FRACTION = 0.1
+#: the material is simplified to this fraction of a bead before its offsets
+MATERIAL_SIMPLIFY = 0.005
+#: medial paths are simplified to this fraction of a bead
+PATH_SIMPLIFY = 0.02
 #: medial paths shorter than this many beads are dropped (a blob gets one stroke instead)
 MIN_PATH = 0.25
 #: segments per quarter circle in the offsets
@@ -74,6 +78,9 @@ def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
     widths: list = []
     if material.is_empty:
         return LayerLoops(loops, widths, 0)
+    # offsets of a simplified copy: loops are w1/2 inside anyway; this keeps their cost down
+    # when Booleans have left the material with many near-collinear vertices
+    material = material.simplify(MATERIAL_SIMPLIFY * w1)
     d = 0.5 * w1
     bands = []
     while True:
@@ -145,8 +152,10 @@ def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray
     if len(rv):
         merged = shapely.line_merge(shapely.multilinestrings(shapely.linestrings(V[rv])))
         for line in shapely.get_parts(merged):
-            xy = shapely.get_coordinates(line)
-            if len(xy) < 2 or line.length < MIN_PATH * w1:
+            if line.length < MIN_PATH * w1:
+                continue
+            xy = shapely.get_coordinates(line.simplify(PATH_SIMPLIFY * w1))
+            if len(xy) < 2:
                 continue
             r = shapely.distance(shapely.points(xy), strip.boundary)
             out.append((xy, np.minimum(2.0 * r, (1.0 + THIN) * w1)))
@@ -158,8 +167,11 @@ def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray
         axis = np.linalg.svd(d, full_matrices=False)[2][0]
         ext = float(np.ptp(d @ axis))
         half = max(0.5 * (ext - 2.0 * rmax), 0.05 * w1)
-        seg = np.array([c - half * axis, c + half * axis])
-        out.append((seg, np.full(2, min(2.0 * rmax, (1.0 + THIN) * w1))))
+        stroke = shapely.LineString([c - half * axis, c + half * axis]).intersection(strip)
+        piece = min((g for g in shapely.get_parts(stroke) if g.geom_type == "LineString"),
+                    key=lambda g: g.distance(shapely.Point(c)), default=None)
+        seg = shapely.get_coordinates(piece) if piece is not None and piece.length > 0 else np.array([c, c])
+        out.append((seg[[0, -1]], np.full(2, min(2.0 * rmax, (1.0 + THIN) * w1))))
     return out
 
 

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -38,6 +39,12 @@ def cmd_plan(args) -> int:
     except KeyboardInterrupt:
         sys.stderr.write("hollowprint plan: interrupted\n")
         return 130
+    except Exception as exc:          # a bug: say so plainly, keep the traceback for HOLLOWPRINT_DEBUG=1
+        if os.environ.get("HOLLOWPRINT_DEBUG"):
+            raise
+        sys.stderr.write(f"hollowprint plan: internal error ({type(exc).__name__}: {exc}); "
+                         "rerun with HOLLOWPRINT_DEBUG=1 for the traceback\n")
+        return 3
     seq, vol = res.report["sequence"], res.report["volumes"]
     print(f"planned {len(res.layers)} layers (max tilt {seq['tilt_max_deg']:.2f}°) for {args.mesh}; "
           f"{res.report['hollowing']['mode']} hollowing saves {100 * vol['material_saved']:.1f} % of the material")
