@@ -57,9 +57,9 @@ MAX_BACKTRACKS = 60
 #: steering: how many layers before a blocked one are re-planned, and for how many after it
 STEER_BACK = 6
 STEER_AFTER = 8
-#: steering stops being tried once the sequence stage has run this long (s): a clear failure
-#: soon beats a search that cannot end well
-STEER_SECONDS = 40.0
+#: steering stops after this many attempts (a count, not a clock, so plans are deterministic
+#: whatever the machine's load): a clear failure soon beats a search that cannot end well
+MAX_STEER_ATTEMPTS = 48
 #: only shortfalls up to this multiple of the per-layer tilt allowance are anticipated
 BACKTRACK_MAX_RATIO = 8.0
 
@@ -148,7 +148,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     hint: dict[int, np.ndarray] = {}
     hint_tries: dict[int, int] = {}
     steer_base: dict[int, np.ndarray] = {}
-    steer_deadline = STEER_SECONDS
+    steer_attempts = 0
     span_prev: float | None = None       # extent of the previous section (mm), bounds the tilt per layer
     full_step = True
     while True:
@@ -354,8 +354,9 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             cand = _steer_candidates(steer_base.setdefault(i, n0.copy()))
             k_try = hint_tries.get(i, 0)
             if (i > 0 and k_try < len(cand) and backtracks < MAX_BACKTRACKS + len(cand)
-                    and time.perf_counter() - t_start < steer_deadline):
+                    and steer_attempts < MAX_STEER_ATTEMPTS):
                 hint_tries[i] = k_try + 1
+                steer_attempts += 1
                 backtracks += 1
                 back = int(min(i, STEER_BACK))
                 for j in range(i - back, i + STEER_AFTER):
@@ -400,7 +401,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         if final or (grid.height_bounds(q, n)[0] <= tol.top and grid.highest(part, q, n)[0] <= tol.top + 1e-9):
             break
     # normalise t so the last layer sits at t = 1 when the tip extension was used
-    stats = {"layers": len(layers), "lp_solves": lp_solves, "backtracks": backtracks,
+    stats = {"layers": len(layers), "lp_solves": lp_solves, "backtracks": backtracks, "steer_attempts": steer_attempts,
              "seconds": time.perf_counter() - t_start,
              "t_last": layers[-1].t if layers else 0.0}
     return SequenceResult(layers=layers, stats=stats)
