@@ -186,16 +186,18 @@ def _rings(poly: Polygon) -> list[np.ndarray]:
     return out
 
 
-def order_loops(loops: list[np.ndarray], start_xy: np.ndarray) -> tuple[list[np.ndarray], list[int], list[bool]]:
+def order_loops(loops: list[np.ndarray], start_xy: np.ndarray
+                ) -> tuple[list[np.ndarray], list[int], list[bool], list[int]]:
     """Nearest-first order. A closed loop (last point = first) is rotated to start at its
     vertex nearest the nozzle; an open path is entered at its nearer end.
 
-    Returns the oriented loops, each one's index in ``loops``, and whether it was reversed.
+    Returns the oriented loops, each one's index in ``loops``, whether it was reversed, and
+    the vertex a closed loop now starts at (per-point data must be rotated the same way).
     """
     todo = list(range(len(loops)))
     closed = [len(lp) > 2 and np.array_equal(lp[0], lp[-1]) for lp in loops]
     here = np.asarray(start_xy, float)
-    out, order, flipped = [], [], []
+    out, order, flipped, shifts = [], [], [], []
     while todo:
         best = None
         for j in todo:                      # a few loops per layer: the search is vectorised per loop
@@ -212,12 +214,14 @@ def order_loops(loops: list[np.ndarray], start_xy: np.ndarray) -> tuple[list[np.
         else:
             rev = k == 1
             path = loops[j][::-1] if rev else loops[j]
+            k = 0
         out.append(path)
         order.append(j)
         flipped.append(rev)
+        shifts.append(k)
         here = path[-1]
         todo.remove(j)
-    return out, order, flipped
+    return out, order, flipped, shifts
 
 
 def local_thickness(points: np.ndarray, prev_origin, prev_normal, normal) -> np.ndarray:
@@ -274,7 +278,7 @@ def plan_toolpath(layers: list[Layer], materials: list[BaseGeometry], params: Pl
             prev_o, prev_n = o, n
             continue
         start_xy = np.zeros(2) if here3 is None else np.array([(here3 - o) @ u, (here3 - o) @ v])
-        loops, order, flipped = order_loops(ll.loops, start_xy)
+        loops, order, flipped, shifts = order_loops(ll.loops, start_xy)
         first = lift(loops[0][:1])[0]
         # change of layer: up to clearance above both planes, rotate there, approach
         if here3 is None:
@@ -290,8 +294,14 @@ def plan_toolpath(layers: list[Layer], materials: list[BaseGeometry], params: Pl
         for j, ring in enumerate(loops):
             pts = lift(ring)
             k = local_thickness(pts, prev_o, prev_n, n)
-            w = np.broadcast_to(np.asarray(ll.widths[order[j]], float), (len(pts),))
-            w = w[::-1] if flipped[j] else w
+            w = np.asarray(ll.widths[order[j]], float)
+            if w.ndim == 0:
+                w = np.full(len(pts), float(w))
+            elif flipped[j]:
+                w = w[::-1]
+            elif shifts[j]:                       # a closed medial loop rotated to its new start
+                k0 = shifts[j]
+                w = np.concatenate([w[k0:-1], w[:k0], w[k0:k0 + 1]])
             if j == 0:
                 b.add(first, n, i, Move.APPROACH, k[0], vt, 0.0, w[0])
             else:
