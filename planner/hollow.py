@@ -311,11 +311,41 @@ def _inverse_affine(m: list[float]) -> list[float]:
     return [A[0, 0], A[0, 1], A[1, 0], A[1, 1], t[0], t[1]]
 
 
-def containment(secs: list[_Section], layers: list[Layer], i: int, wall: float) -> BaseGeometry:
+def slab_surface(part: Part, layers: list[Layer], i: int, wall: float) -> BaseGeometry:
+    """The real surface inside layer i's slab (between the plane below and its own plane),
+    projected along n_i onto the layer's plane and grown by ``wall`` (2-D, layer i's frame).
+
+    A hollow prism must keep this far from every facet it could reach between the two planes —
+    the outer surface leaning inwards, or a slit or ceiling that lies between them."""
+    L = layers[i]
+    o0, n0 = (layers[i - 1].origin, layers[i - 1].normal) if i > 0 else (np.zeros(3), np.array([0.0, 0.0, 1.0]))
+    s0 = (part.vertices - o0) @ n0
+    s1 = (part.vertices - L.origin) @ L.normal
+    f = part.faces[part.real_faces]
+    inside = (s0[f].max(axis=1) > 0) & (s1[f].min(axis=1) < 0)
+    if not inside.any():
+        return EMPTY
+    tri = part.vertices[f[inside]]                                   # (m, 3, 3)
+    u, v = plane_frame(L.normal)
+    d = tri - L.origin
+    xy = np.stack([d @ u, d @ v], axis=-1)                           # orthogonal projection along n
+    polys = shapely.polygons(np.concatenate([xy, xy[:, :1]], axis=1))
+    edges = shapely.linestrings(np.concatenate([xy, xy[:, :1]], axis=1))
+    g = shapely.union_all(np.concatenate([polys[shapely.area(polys) > 1e-12], edges]))
+    return _polygonal(g.buffer(wall, quad_segs=QUAD_SEGS))
+
+
+def containment(secs: list[_Section], layers: list[Layer], i: int, wall: float, part: Part | None = None
+                ) -> BaseGeometry:
     """C_i: where layer i's hollow may lie so that its prism stays inside the part — under the
     region of the layer above and over the region of the layer below, each less a wall of
-    ``wall`` mm along their real boundaries (2-D, layer i's frame)."""
+    ``wall`` mm along their real boundaries, and ``wall`` away from every real facet inside
+    the slab (:func:`slab_surface`) (2-D, layer i's frame)."""
     C = secs[i].region
+    if part is not None:
+        band = slab_surface(part, layers, i, wall)
+        if not band.is_empty:
+            C = _diff(C, band)
     if i + 1 < len(layers):
         up = secs[i + 1].inner(wall)
         up = affinity.affine_transform(up, projection_affine(layers[i + 1], layers[i].origin, layers[i].normal))
@@ -387,7 +417,7 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> Hollow
         H = EMPTY
         if not solid:
             sec = secs[i]
-            C = containment(secs, layers, i, l_low)
+            C = containment(secs, layers, i, l_low, part)
             l_up = inradius(R) if sec.virtual.is_empty else sec.size
             offset, H = paper_offset(lambda l: _drop_dust(_isect(sec.uniform(l), C)),
                                      gam, r_up, l_low, l_up,
