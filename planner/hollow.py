@@ -46,6 +46,8 @@ from .sequence import Layer
 
 #: the apex allowance: overlap area below this fraction of Γ_r(S) (check_plan allows 1e-3)
 APEX_AREA = 2e-4
+#: the hollowing pass keeps to this fraction of the apex allowance (margin for rounding)
+APEX_MARGIN = 0.8
 #: overlaps below this area (mm²) are numerical residue whatever the size of Γ_r
 APEX_FLOOR = 1e-9
 #: the maximal hollow keeps this far (mm) from Γ_r, so Boolean residue never overlaps it
@@ -186,15 +188,17 @@ def gamma_r(upper: Layer, material: BaseGeometry, r: float, lower_origin, lower_
     return _polygonal(g.simplify(SIMPLIFY).buffer(SIMPLIFY, quad_segs=QUAD_SEGS)) if not g.is_empty else g
 
 
-def overlap_ok(hollow: BaseGeometry, gam: BaseGeometry, r: float) -> tuple[bool, float]:
-    """Eq. 10 with the apex allowance: (supported?, overlap area mm²)."""
+def overlap_ok(hollow: BaseGeometry, gam: BaseGeometry, r: float, allowance: float = APEX_AREA
+                ) -> tuple[bool, float]:
+    """Eq. 10 with the apex allowance: (supported?, overlap area mm²). The hollowing pass asks
+    for ``APEX_MARGIN`` of the allowance, so that the written (rounded) plan keeps inside it."""
     if hollow.is_empty or gam.is_empty:
         return True, 0.0
     ov = _isect(hollow, gam)
     a = ov.area
     if a <= 1e-12:
         return True, 0.0
-    ok = a <= max(APEX_AREA * gam.area, APEX_FLOOR) and ov.buffer(-r, quad_segs=QUAD_SEGS).is_empty
+    ok = a <= max(allowance * gam.area, APEX_FLOOR) and ov.buffer(-r, quad_segs=QUAD_SEGS).is_empty
     return ok, a
 
 
@@ -223,7 +227,7 @@ def paper_offset(uniform, gam: BaseGeometry, r: float, l_low: float, l_up: float
         return None, EMPTY
 
     def good(h: BaseGeometry) -> bool:
-        return h.is_empty or overlap_ok(h, gam, r)[0]
+        return h.is_empty or overlap_ok(h, gam, r, APEX_MARGIN * APEX_AREA)[0]
 
     h = uniform(l_low)
     if h.is_empty:

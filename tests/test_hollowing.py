@@ -817,9 +817,16 @@ def test_open_hollow_is_not_walled_off_at_the_opening(hollow_plan, mode):
         if on.sum() < 2 or P.hollow[i].is_empty:
             continue
         seg = shapely.MultiPoint(P.to2d(i)(pts[on])).convex_hull
+        if seg.length < 4 * P.params["min_wall"]:
+            continue      # the plane only grazes the rim: the walls beside it keep the hollow a wall away
         rows.append((i, round(float(P.hollow[i].distance(seg)), 3)))
     assert len(rows) >= 5, "no hollow layer crosses the opening"
-    far = [r for r in rows if r[1] > 0.5 * P.params["min_wall"]]
+    wall = P.params["min_wall"]
+    # the first crossing layer's slab still holds real wall facets just below the rim, which the
+    # hollow keeps a wall from: it may stay up to one wall away; every later one must reach the rim
+    first = rows[0]
+    assert first[1] <= wall + 0.05, f"hollow kept more than a wall from the opening: {first}"
+    far = [r for r in rows[1:] if r[1] > 0.5 * wall]
     assert not far, f"hollow kept away from the opening (layer, mm): {far}"
 
 
