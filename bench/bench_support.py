@@ -3,8 +3,8 @@ support-free plans (hollow_mode paper and maximal), on the same meshes, in one r
 
 usage: python bench/bench_support.py [--meshes bent_column,s_column,open_bent_column] [--out bench/out/support]
 
-PrusaSlicer 2.5 slices each mesh at 0.2 mm with supports (threshold 45°), once with its
-default 20 % infill and once solid (100 %); the support share is the extrusion under
+PrusaSlicer 2.5 slices each mesh at 0.2 mm with supports (threshold 45°), rectilinear infill, once with
+20 % infill and once solid (100 %); the support share is the extrusion under
 ``;TYPE:Support material`` / ``Support material interface`` over all extrusion (E is
 relative, M83). Our plans are run with ``hollowprint plan`` in fresh processes; filament and
 per-stage times come from their report.json. Prints a Markdown table for bench/RESULTS.md.
@@ -32,7 +32,8 @@ def prusa(mesh: Path, out: Path, infill: int) -> dict:
         return {"error": "prusa-slicer not installed"}
     g = out / f"prusa_{infill}.gcode"
     args = [exe, "--export-gcode", "--layer-height", "0.2", "--support-material", "--support-material-threshold", "45",
-            "--fill-density", f"{infill}%", "--use-relative-e-distances", "--center", "100,100", "--output", str(g), str(mesh)]
+            "--fill-density", f"{infill}%", "--fill-pattern", "rectilinear", "--use-relative-e-distances",
+            "--center", "100,100", "--output", str(g), str(mesh)]
     t = time.perf_counter()
     r = subprocess.run(args, capture_output=True, text=True)
     wall = time.perf_counter() - t
