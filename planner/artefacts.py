@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -109,13 +110,16 @@ def layers_doc(intake: Intake, params: PlanParams, layers: list[Layer], material
     }
 
 
-def write_json(path: Path, doc: dict) -> None:
+@contextmanager
+def atomic_file(path: Path):
+    """A binary file object whose content appears at ``path`` only when the block ends without
+    an error (temporary file in the same folder, then rename); nothing is left otherwise."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
     try:
-        with os.fdopen(fd, "w") as f:
-            json.dump(doc, f, separators=(",", ":"), allow_nan=False)
+        with os.fdopen(fd, "wb") as f:
+            yield f
         os.replace(tmp, path)
     except BaseException:
         try:
@@ -123,3 +127,8 @@ def write_json(path: Path, doc: dict) -> None:
         except OSError:
             pass
         raise
+
+
+def write_json(path: Path, doc: dict) -> None:
+    with atomic_file(path) as f:
+        f.write(json.dumps(doc, separators=(",", ":"), allow_nan=False).encode())

@@ -16,12 +16,11 @@ The ``.npz`` holds one array per column under the same names (float64 / int32 / 
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from .artefacts import atomic_file
 from .toolpath_model import ARRAYS, Move, Toolpath
 
 SCHEMA_TOOLPATH = "hollowprint.toolpath/1"
@@ -53,23 +52,14 @@ def write_toolpath(tp: Toolpath, out_dir: Path, force: str | None = None) -> Pat
     out_dir.mkdir(parents=True, exist_ok=True)
     fmt = force or ("json" if len(tp) <= JSON_MAX_MOVES else "npz")
     path = out_dir / f"toolpath.{fmt}"
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=out_dir)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            if fmt == "json":
-                doc = header(tp)
-                doc["moves"] = {a: (np.round(getattr(tp, a), DIGITS).tolist() if getattr(tp, a).dtype.kind == "f"
-                                    else getattr(tp, a).tolist()) for a in ARRAYS}
-                f.write(json.dumps(doc, separators=(",", ":"), allow_nan=False).encode())
-            else:
-                np.savez_compressed(f, header=np.array(json.dumps(header(tp))), **tp.arrays())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    with atomic_file(path) as f:
+        if fmt == "json":
+            doc = header(tp)
+            doc["moves"] = {a: (np.round(getattr(tp, a), DIGITS).tolist() if getattr(tp, a).dtype.kind == "f"
+                                else getattr(tp, a).tolist()) for a in ARRAYS}
+            f.write(json.dumps(doc, separators=(",", ":"), allow_nan=False).encode())
+        else:
+            np.savez_compressed(f, header=np.array(json.dumps(header(tp))), **tp.arrays())
     for other in ("json", "npz"):
         stale = out_dir / f"toolpath.{other}"
         if other != fmt and stale.exists():

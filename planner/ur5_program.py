@@ -19,8 +19,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -28,6 +26,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from . import ur5
+from .artefacts import atomic_file
 from .errors import PlanError
 from .frames import plane_frame
 from .machine_config import MachineConfig, NozzleModel, Ur5Calibration
@@ -247,20 +246,11 @@ def write_ur5_program(prog: Ur5Program, out_dir: Path) -> Path:
     out_dir = Path(out_dir)
     fmt = "json" if len(tp) <= JSON_MAX_WAYPOINTS else "npz"
     path = out_dir / f"ur5_program.{fmt}"
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=out_dir)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            if fmt == "json":
-                head["waypoints"] = {k: (np.round(v, 6).tolist() if v.dtype.kind == "f" else v.tolist())
-                                     for k, v in cols.items()}
-                f.write(json.dumps(head, separators=(",", ":"), allow_nan=False).encode())
-            else:
-                np.savez_compressed(f, header=np.array(json.dumps(head)), **cols)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    with atomic_file(path) as f:
+        if fmt == "json":
+            head["waypoints"] = {k: (np.round(v, 6).tolist() if v.dtype.kind == "f" else v.tolist())
+                                 for k, v in cols.items()}
+            f.write(json.dumps(head, separators=(",", ":"), allow_nan=False).encode())
+        else:
+            np.savez_compressed(f, header=np.array(json.dumps(head)), **cols)
     return path
