@@ -15,6 +15,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from .errors import ParameterError
+from .params import field_errors
 
 Vec3 = tuple[float, float, float]
 Pose6 = tuple[float, float, float, float, float, float]
@@ -103,8 +104,8 @@ class MachineConfig(BaseModel):
         try:
             return cls.model_validate(values)
         except ValidationError as exc:
-            parts = ["{}: {}".format(".".join(str(p) for p in e["loc"]) or "(model)", e["msg"]) for e in exc.errors()]
-            raise ParameterError("invalid machine configuration: " + "; ".join(parts)) from None
+            raise ParameterError("invalid machine configuration: " + "; ".join(
+                f"{e['field']}: {e['message']}" for e in field_errors(exc)), errors=field_errors(exc)) from None
 
     @classmethod
     def from_file(cls, path: str | Path | None) -> MachineConfig:

@@ -115,7 +115,7 @@ class PlanParams(BaseModel):
         try:
             return cls.model_validate(values)
         except ValidationError as exc:
-            raise ParameterError(_describe(exc), errors=_errors(exc)) from None
+            raise ParameterError(_describe(exc), errors=field_errors(exc)) from None
 
     @classmethod
     def from_cli(cls, pairs: list[str], params_file: str | None = None) -> PlanParams:
@@ -144,10 +144,10 @@ class PlanParams(BaseModel):
         return cls.from_mapping(values)
 
 
-def _errors(exc: ValidationError) -> list[dict[str, Any]]:
+def field_errors(exc: ValidationError) -> list[dict[str, Any]]:
     return [{"field": ".".join(str(p) for p in e["loc"]) or "(model)", "message": e["msg"]} for e in exc.errors()]
 
 
 def _describe(exc: ValidationError) -> str:
-    parts = [f"{e['field']}: {e['message']}" for e in _errors(exc)]
+    parts = [f"{e['field']}: {e['message']}" for e in field_errors(exc)]
     return "invalid parameters: " + "; ".join(parts)

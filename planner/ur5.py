@@ -232,12 +232,7 @@ def fk(q, dh: Ur5Dh = UR5) -> np.ndarray:
     T : (n, 4, 4) or (4, 4) float
         Flange poses (DH frame 6) in the base frame, translation in mm.
     """
-    qq, lead = _as_joints(q)
-    a, d, al = dh.a, dh.d, dh.alpha
-    T = np.broadcast_to(np.eye(4), (len(qq), 4, 4)).copy()
-    for i in range(6):
-        T = T @ _dh_matrices(qq[:, i], d[i], a[i], al[i])
-    return _scale_translation(T, MM_PER_M).reshape(lead + (4, 4))
+    return fk_all(q, dh)[..., 6, :, :]
 
 
 @lru_cache(maxsize=8)
