@@ -14,13 +14,19 @@ from pathlib import Path
 
 from .client import ChecksumMismatch, ClaimedJob, LeaseLost, ServiceClient, ServiceError, ServiceUnavailable
 from .config import AgentConfig
+from .driver import DriverError
 from .executor import Executor, Outcome
 from .journal import Journal, JournalConflict
 from .program import ProgramRejected, load_program
-from .verify import Refused, verify_program
+from .verify import Refused, plan_lift, verify_program
 
 log = logging.getLogger("hollowprint.agent")
 VERSION = "1.0"
+
+
+class NeedsRestart(Exception):
+    """The robot link can only be rebuilt by a new agent process (``hollowprint agent`` exits
+    with status 75, EX_TEMPFAIL; its supervisor starts it again, and the journal carries over)."""
 
 
 class _LeaseKeeper(threading.Thread):
@@ -49,6 +55,7 @@ class Agent:
                                               cfg.service.timeout)
         self.journal = journal or Journal(cfg.agent.journal)
         self.stop = threading.Event()
+        self._robot_problem: tuple[str, str] | None = None
 
     def close(self) -> None:
         for part in (self.extruder, self.driver, self.client, self.journal):
@@ -83,8 +90,40 @@ class Agent:
             log.warning("job %s: interrupted at layer %s (%s)", st.job_id, st.layers_done, reason)
         return out
 
+    # ----------------------------------------------------------------- the robot
+    def robot_ready(self) -> tuple[str, str] | None:
+        """None when the robot may take a job; else ``(kind, message)`` of what forbids it.
+
+        A lost link or a stopped control program is re-established here (connecting moves
+        nothing). A protective or emergency stop, or an arm not powered, waits for the operator
+        on the robot: the agent claims nothing until the robot reports itself ready again."""
+        try:
+            problem = self.driver.status().blocking_reason()
+            if problem is not None and problem[0] in ("connection_lost", "script_stopped"):
+                if getattr(self.driver, "needs_restart", False):
+                    self.client.heartbeat("fault", info={"robot": problem[0], "message": "agent restarting"})
+                    raise NeedsRestart(f"robot: {problem[1]}; this process abandoned a robot session and "
+                                       "cannot connect again: exiting for a restart")
+                log.warning("robot: %s; reconnecting", problem[1])
+                self.driver.close()
+                self.driver.connect()
+                problem = self.driver.status().blocking_reason()
+        except DriverError as exc:
+            problem = (exc.kind, exc.message)
+        if problem != self._robot_problem:
+            if problem is None:
+                log.info("robot ready")
+            else:
+                log.error("robot not ready (%s): %s; no job is claimed until it is", *problem)
+        self._robot_problem = problem
+        return problem
+
     # ----------------------------------------------------------------- one claim
     def run_once(self) -> Outcome | None:
+        problem = self.robot_ready()
+        if problem is not None:
+            self.client.heartbeat("fault", info={"robot": problem[0], "message": problem[1][:500]})
+            return None
         self.client.heartbeat("idle")
         claim = self.client.claim()
         if claim is None:
@@ -92,7 +131,7 @@ class Agent:
         jid, token = claim.id, claim.token
         self.journal.append(jid, "claimed", claim.resume_from, token=token)
         try:
-            prog, q = self._prepare(claim)
+            prog, q, lift = self._prepare(claim)
         except (Refused, ProgramRejected, ChecksumMismatch, JournalConflict) as exc:
             code = getattr(exc, "code", None) or type(exc).__name__
             msg = getattr(exc, "message", None) or str(exc)
@@ -107,7 +146,7 @@ class Agent:
         keeper.start()
         try:
             self.client.heartbeat("printing", jid, claim.resume_from)
-            out = ex.run(jid, token, prog, q, claim.resume_from)
+            out = ex.run(jid, token, prog, q, claim.resume_from, lift)
         finally:
             keeper.done.set()
         if out.reason == "lease_lost":
@@ -138,12 +177,19 @@ class Agent:
         if not st.ok_to_move:
             raise Refused("robot_not_ready", f"robot mode {st.robot_mode}, safety mode {st.safety_mode}, "
                                              f"program running {st.program_running}")
-        q = verify_program(prog, self.cfg.calibration, self.driver.joints(), self.cfg.motion.max_speed,
-                           claim.resume_from)
-        return prog, q
+        q_now = self.driver.joints()
+        q = verify_program(prog, self.cfg.calibration, q_now, self.cfg.motion.max_speed, claim.resume_from)
+        lift = plan_lift(self.cfg.calibration, q_now, self.cfg.motion.approach_lift * 1000.0)
+        return prog, q, lift
 
     def run_forever(self) -> None:
-        self.start()
+        while not self.stop.is_set():                 # the service may not be up yet
+            try:
+                self.start()
+                break
+            except ServiceUnavailable as exc:
+                log.warning("service unavailable at start-up (%s); retrying", exc)
+                self.stop.wait(self.cfg.agent.poll_seconds)
         while not self.stop.is_set():
             try:
                 out = self.run_once()
@@ -153,5 +199,5 @@ class Agent:
             if out is not None and out.status == "aborted":
                 # the job waits for an operator (resume through the service); a robot fault must be
                 # cleared on the robot: no motion happens before both (status is checked first)
-                log.error("job %s aborted (%s); waiting for an operator", out.detail.get("job_id", ""), out.reason)
+                log.error("job aborted (%s) at layer %s; waiting for an operator", out.reason, out.detail.get("layer"))
             self.stop.wait(self.cfg.agent.poll_seconds)

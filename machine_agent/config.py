@@ -24,7 +24,8 @@ Example (``agent.toml``)::
     max_speed = 0.25                 # m/s, TCP
     acceleration = 0.5               # m/s²
     blend = 0.0002                   # m, between path points of one loop
-    approach_speed = 0.05            # m/s, the approach from clearance when resuming
+    approach_speed = 0.05            # m/s, the retract along the nozzle that starts every run
+    approach_lift = 0.02             # m, its length (0: none)
 
     [extruder]
     driver = "ur_analog"             # sim | ur_digital | ur_analog | serial
@@ -86,13 +87,17 @@ class RobotSection(_Strict):
     command_timeout: float = Field(5.0, gt=0, le=300, description="s for a non-motion command")
     path_upload_timeout: float = Field(10.0, gt=0, le=600, description="s for a path to be taken by the "
                                                                         "controller (plus 2 ms per waypoint)")
+    script_restart_timeout: float = Field(5.0, gt=0, le=120, description="s for the controller to run a "
+                                                                         "re-uploaded control script")
 
 
 class MotionSection(_Strict):
     max_speed: float = Field(0.25, gt=0, le=1.0, description="m/s, largest TCP speed the agent commands")
     acceleration: float = Field(0.5, gt=0, le=5.0, description="m/s²")
     blend: float = Field(0.0002, ge=0, le=0.01, description="m, blend radius inside a loop")
-    approach_speed: float = Field(0.05, gt=0, le=0.5, description="m/s, approach from clearance")
+    approach_speed: float = Field(0.05, gt=0, le=0.5, description="m/s, the retract that starts every run")
+    approach_lift: float = Field(0.02, ge=0, le=0.2, description="m, straight retract along the nozzle axis "
+                                                                 "before the joint move to the first waypoint")
     joint_speed: float = Field(0.5, gt=0, le=3.0, description="rad/s for moveJ to the start")
 
 

@@ -301,6 +301,11 @@ class RobotDriver(ABC):
         """Stop any motion (decelerating at ``decel`` m/s^2)."""
 
     @abstractmethod
+    def set_tcp(self, offset) -> None:
+        """Make ``offset`` (the TCP in the flange frame: m, rotation vector in rad) the
+        controller's active TCP, so that commanded and reported poses are of the nozzle tip."""
+
+    @abstractmethod
     def set_digital_out(self, pin: int, value: bool) -> None:
         """Set standard digital output ``pin`` (0..7)."""
 
@@ -361,6 +366,7 @@ class SimDriver(RobotDriver):
         self._fk = fk
         self._tcp = as_vector6(fk(self._q) if fk is not None else tcp0, "tcp0").copy()
         self.digital_out = [False] * STANDARD_DIGITAL_OUTPUTS
+        self.tcp_offset: np.ndarray | None = None
         self.analog_out = [0.0] * ANALOG_OUTPUTS
         self.stop_fraction = float(stop_fraction)
         self.path_precision = path_precision
@@ -569,6 +575,13 @@ class SimDriver(RobotDriver):
         rec = self._record("stop", decel=decel)
         self._check_link(rec, command=True)
         self._servoing = False
+        rec["result"] = "ok"
+
+    def set_tcp(self, offset) -> None:
+        offset = as_vector6(offset, "TCP offset")
+        rec = self._record("set_tcp", offset=offset)
+        self._check_link(rec, command=True)
+        self.tcp_offset = offset.copy()
         rec["result"] = "ok"
 
     def set_digital_out(self, pin: int, value: bool) -> None:

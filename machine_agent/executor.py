@@ -73,8 +73,10 @@ class Executor:
         except Exception as exc:
             log.error("robot stop failed: %s", exc)
 
-    def run(self, job_id: str, token: str, prog: UrProgram, q: np.ndarray, from_layer: int) -> Outcome:
-        """``q``: the verified joint solutions of the waypoints from ``from_layer`` on."""
+    def run(self, job_id: str, token: str, prog: UrProgram, q: np.ndarray, from_layer: int,
+            lift: np.ndarray | None = None) -> Outcome:
+        """``q``: the verified joint solutions of the waypoints from ``from_layer`` on; ``lift``:
+        the verified retract pose (m) that starts the run (see :func:`verify.plan_lift`)."""
         m = self.cfg.motion
         layers = [int(k) for k in prog.layers if k >= from_layer]
         done = from_layer
@@ -83,8 +85,14 @@ class Executor:
             st = self.driver.status()
             if not st.ok_to_move:
                 return Outcome("aborted", done, "robot_not_ready", {"status": st.__dict__})
-            # a safe start: joint move to the first waypoint of the first layer, which lies at
-            # clearance (the plan's rotate/travel point above both planes)
+            # a safe start: the nozzle is the controller's TCP; it retracts straight along its own
+            # axis (it may be resting on the part after a stop), then a joint move takes it to the
+            # first waypoint of the first layer, which lies at clearance (the plan's
+            # rotate/travel point above both planes)
+            tool = np.asarray(self.cfg.calibration.tool_offset, float)
+            self.driver.set_tcp(np.concatenate([tool[:3] / 1000.0, tool[3:]]))
+            if lift is not None:
+                self.driver.move_l(lift, m.approach_speed, m.acceleration)
             self.driver.move_j(q[0], m.joint_speed, 1.0)
             for k in layers:
                 where = {"layer": k, "motion": -1}

@@ -12,7 +12,8 @@ def build_driver(cfg: AgentConfig):
     from .ur_driver import UrRtdeDriver
     return UrRtdeDriver(cfg.robot.host, connect_timeout=cfg.robot.connect_timeout,
                         stall_timeout=cfg.robot.stall_timeout, command_timeout=cfg.robot.command_timeout,
-                        path_upload_timeout=cfg.robot.path_upload_timeout)
+                        path_upload_timeout=cfg.robot.path_upload_timeout,
+                        script_restart_timeout=cfg.robot.script_restart_timeout)
 
 
 def build_extruder(cfg: AgentConfig, driver):
@@ -26,6 +27,7 @@ def build_extruder(cfg: AgentConfig, driver):
 
 
 def build_agent(cfg: AgentConfig) -> Agent:
+    """The agent with its parts; the robot is connected by the agent's loop (and reconnected
+    after a lost link), so an agent started before its robot waits for it."""
     driver = build_driver(cfg)
-    driver.connect()
     return Agent(cfg, driver, build_extruder(cfg, driver))

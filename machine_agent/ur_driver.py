@@ -217,7 +217,7 @@ class UrRtdeDriver(RobotDriver):
                  motion_timeout_factor: float = 2.0, motion_timeout_margin: float = 5.0,
                  arrival_tolerance: tuple[float, float] = (1e-3, 1e-2), io_verify_timeout: float = 0.5,
                  verify_analog: bool = False, analog_mode: str = "voltage", stop_on_abort: bool = True,
-                 abort_on_hang: bool = False, poll_interval: float = 0.004):
+                 abort_on_hang: bool = False, poll_interval: float = 0.004, script_restart_timeout: float = 5.0):
         if analog_mode not in ("voltage", "current"):
             raise ValueError("analog_mode must be 'voltage' or 'current'")
         self.host = host
@@ -237,10 +237,13 @@ class UrRtdeDriver(RobotDriver):
         self.stop_on_abort = bool(stop_on_abort)
         self.abort_on_hang = bool(abort_on_hang)
         self.poll_interval = float(poll_interval)
+        self.script_restart_timeout = float(script_restart_timeout)
         self.controller_version: tuple[int, int, int, int] | None = None
         self._c = self._r = self._io = self._db = None
         self._lock = threading.RLock()          # connect/close and every ur_rtde command
         self._servoing = False
+        self._digital_on: set[int] = set()      # outputs to switch off if a session is abandoned
+        self._analog_on: set[int] = set()
         self._min_offset = math.inf
         self.last_error: DriverError | None = None
 
@@ -342,6 +345,23 @@ class UrRtdeDriver(RobotDriver):
         if made and not self._run_thread(shut, 5.0):
             _leak(*made)
 
+    def _outputs_off(self) -> None:
+        """Best effort, bounded: switch off every output this driver switched on (an extruder must
+        not feed on while the session is given up); RTDE IO is separate from the stuck script."""
+        io, on, analog = self._io, sorted(self._digital_on), sorted(self._analog_on)
+        if io is None or not (on or analog):
+            return
+
+        def off() -> None:
+            for pin in on:
+                _ignore_errors(lambda pin=pin: io.setStandardDigitalOut(pin, False))
+            for pin in analog:
+                setter = io.setAnalogOutputVoltage if self.analog_mode == "voltage" else io.setAnalogOutputCurrent
+                _ignore_errors(lambda pin=pin, setter=setter: setter(pin, 0.0))
+        if self._run_thread(off, 2.0):
+            self._digital_on.clear()
+            self._analog_on.clear()
+
     def _abandon(self) -> None:
         """Give up the session without touching ur_rtde (its threads may be stuck): leak it."""
         handles = [h for h in (self._c, self._io, self._r, self._db) if h is not None]
@@ -381,6 +401,7 @@ class UrRtdeDriver(RobotDriver):
             if self.stop_on_abort and self._db is not None:
                 db = self._db
                 self._run_thread(lambda: _ignore_errors(db.stop), 3.0)
+            self._outputs_off()
             message += "; the ur_rtde session was abandoned (the program was asked to stop): call connect()"
             self._abandon()
         err = DriverError(kind, message)
@@ -427,9 +448,21 @@ class UrRtdeDriver(RobotDriver):
         return self._read("getActualQ")
 
     # ------------------------------------------------------------------ calling ur_rtde
-    def _bounded(self, fn: Callable[[], Any], timeout: float, what: str, *, watch: bool = True) -> Any:
-        """Run a GIL-releasing ur_rtde call in a worker thread, watching deadline and link health."""
+    @property
+    def needs_restart(self) -> bool:
+        """True once a session was abandoned in this process: its leaked ur_rtde client still
+        holds the controller's RTDE input registers, so only a new process can connect again."""
+        return bool(_LEAKED)
+
+    def _bounded(self, fn: Callable[[], Any], timeout: float, what: str, *, watch: bool = True,
+                 script_restart: bool = False) -> Any:
+        """Run a GIL-releasing ur_rtde call in a worker thread, watching deadline and link health.
+
+        ``script_restart``: the call stops and re-uploads the control script (``moveL(path)``);
+        a script that is not running again within ``script_restart_timeout`` is a refused
+        script (``script_stopped``), found in seconds instead of at the call's deadline."""
         box: dict[str, Any] = {}
+        not_running_since: float | None = None
 
         def target() -> None:
             try:
@@ -447,6 +480,16 @@ class UrRtdeDriver(RobotDriver):
                 problem = self._health()
                 if problem is not None:
                     self._fail(problem[0], f"{what}: {problem[1]}", abandon=True)
+            if script_restart:
+                now = time.monotonic()
+                if int(self._r.getRuntimeState()) == RUNTIME_PLAYING:
+                    not_running_since = None
+                elif not_running_since is None:
+                    not_running_since = now
+                elif now - not_running_since > self.script_restart_timeout:
+                    self._fail("script_stopped", f"{what}: the controller did not run the re-uploaded control "
+                                                 f"script within {self.script_restart_timeout:g} s (refused?)",
+                               abandon=True)
             if time.monotonic() > deadline:
                 if watch:
                     self._fail("timeout", f"{what} did not return within {timeout:.1f} s", abandon=True)
@@ -463,11 +506,13 @@ class UrRtdeDriver(RobotDriver):
             raise e
         return box.get("value")
 
-    def _command(self, what: str, fn: Callable[[], Any], timeout: float | None = None) -> None:
+    def _command(self, what: str, fn: Callable[[], Any], timeout: float | None = None,
+                 script_restart: bool = False) -> None:
         with self._lock:
             if self._c is None:
                 self._fail("connection_lost", f"{what}: not connected (call connect())")
-            ok = self._bounded(fn, self.command_timeout if timeout is None else timeout, what)
+            ok = self._bounded(fn, self.command_timeout if timeout is None else timeout, what,
+                               script_restart=script_restart)
         if ok is False:
             self._explain_failure(what, f"{what} returned False although the controller is connected, "
                                         "safe and running")
@@ -604,7 +649,8 @@ class UrRtdeDriver(RobotDriver):
         # moveL(path) restarts the control script: its async operation id starts again at 0, so
         # the path is the first async operation (id 1) of the new script instance.
         self._command("moveL(path)", lambda: c.moveL(payload, True),
-                      self.path_upload_timeout + self.path_upload_timeout_per_waypoint * len(sent))
+                      self.path_upload_timeout + self.path_upload_timeout_per_waypoint * len(sent),
+                      script_restart=True)
         self._servoing = False
         self._await_motion(f"moveL(path of {len(sent)})", lambda op, running: op != 0 and not running, est,
                            target_pose=sent[-1, :6])
@@ -696,16 +742,31 @@ class UrRtdeDriver(RobotDriver):
                 err = _map_runtime_error(e, what)
                 self._fail(err.kind, err.message, abandon=True)
             if time.monotonic() > end:
+                if self._stream_lag() > 0.1 and time.monotonic() < end + self.stall_timeout:
+                    time.sleep(0.002)            # no fresh state to read back: a stall, which the
+                    continue                     # health check reports once it lasts stall_timeout
                 self._fail("refused", f"{what} was not applied within {self.io_verify_timeout:.2f} s "
                                       "(read back through RTDE)")
             time.sleep(0.002)
+
+    def set_tcp(self, offset) -> None:
+        offset = as_vector6(offset, "TCP offset")
+        if np.linalg.norm(offset[:3]) > 0.5:
+            raise ValueError(f"a TCP offset of {np.linalg.norm(offset[:3]):.3f} m is not a tool")
+        self._require(motion=False)
+        c = self._c
+        self._command("setTcp", lambda: c.setTcp(offset.tolist()))
 
     def set_digital_out(self, pin: int, value: bool) -> None:
         pin = check_pin(pin, STANDARD_DIGITAL_OUTPUTS, "digital output")
         value = bool(value)
         self._require(motion=False)
         io = self._io
+        if value:
+            self._digital_on.add(pin)
         self._command(f"setStandardDigitalOut({pin})", lambda: io.setStandardDigitalOut(pin, value))
+        if not value:
+            self._digital_on.discard(pin)
         self._verify_io(f"digital output {pin} := {value}",
                         lambda: bool(int(self._r.getActualDigitalOutputBits()) >> pin & 1) == value)
 
@@ -714,6 +775,10 @@ class UrRtdeDriver(RobotDriver):
         value = check_range(value, 0.0, 1.0, "analog output level")
         self._require(motion=False)
         io = self._io
+        if value > 0:
+            self._analog_on.add(pin)
+        else:
+            self._analog_on.discard(pin)
         if self.analog_mode == "voltage":
             self._command(f"setAnalogOutputVoltage({pin})", lambda: io.setAnalogOutputVoltage(pin, value))
             expected, tol = 10.0 * value, 0.02

@@ -69,6 +69,27 @@ def check_speeds(prog: UrProgram, max_speed_m_s: float) -> None:
         raise Refused("speed_limit", f"waypoint {i} asks for {worst:.3f} m/s; this robot allows {max_speed_m_s} m/s")
 
 
+def plan_lift(cal: Ur5Calibration, q_now: np.ndarray, lift_mm: float, steps: int = 8) -> np.ndarray | None:
+    """The first motion of every run: a straight retract of the nozzle by ``lift_mm`` along its
+    own axis (the TCP's -z, away from the part it may be touching after a stop), checked with
+    the robot-side preflight at ``steps`` points along the way. Returns the lifted TCP pose
+    (m, rad, base frame) for a linear move, or None when ``lift_mm`` is 0."""
+    if lift_mm <= 0:
+        return None
+    T_tool = ur5.pose_to_matrix(np.asarray(cal.tool_offset, float))
+    T_tcp = ur5.fk(np.asarray(q_now, float)) @ T_tool
+    along = np.linspace(0.0, lift_mm, steps + 1)[1:]
+    T_path = np.repeat(T_tcp[None], steps, axis=0)
+    T_path[:, :3, 3] -= along[:, None] * T_tcp[:3, 2]
+    pf = ur5.preflight(ur5.flange_from_tcp(T_path, T_tool), q_now, cal.joint_limits, min_wrist=cal.min_wrist,
+                       min_elbow=cal.min_elbow, min_shoulder_mm=cal.min_shoulder_mm,
+                       max_joint_step=cal.max_joint_step)
+    if not np.all(pf.ok):
+        raise Refused("unreachable", f"the {lift_mm:g} mm retract along the nozzle from the robot's current pose "
+                                     f"fails the preflight: {pf.message}; jog the robot clear and resume")
+    return ur5.to_ur_pose_m(T_path[-1])
+
+
 def verify_program(prog: UrProgram, cal: Ur5Calibration, q_now: np.ndarray, max_speed_m_s: float,
                    from_layer: int = 0) -> np.ndarray:
     check_calibration(prog, cal)

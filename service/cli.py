@@ -175,12 +175,18 @@ def cmd_agent(args) -> int:
         print(f"configuration ok: machine {cfg.service.machine_id} on {cfg.service.url}, robot {cfg.robot.host} "
               f"({cfg.robot.driver}), extruder {cfg.extruder.driver}")
         return 0
+    from machine_agent.agent import NeedsRestart
     from machine_agent.runtime import build_agent
     agent = build_agent(cfg)
     try:
         agent.run_forever()
     except KeyboardInterrupt:
         agent.stop.set()
+    except NeedsRestart as exc:
+        logging.getLogger("hollowprint.agent").error("%s", exc)
+        agent.journal.close()
+        logging.shutdown()
+        os._exit(75)            # EX_TEMPFAIL; skip interpreter teardown (ur_rtde threads of the old session)
     finally:
         agent.close()
     return 0

@@ -265,6 +265,13 @@ def fk_ur5(q):
     return [t[0][3], t[1][3], t[2][3]] + matrix_to_rotvec(rot)
 
 
+def pose_compose(p, o):
+    """Pose ``p`` followed by the offset ``o`` (both [x, y, z, rx, ry, rz], m / rad)."""
+    r = rotvec_to_matrix(p[3:])
+    pos = [p[i] + sum(r[i][k] * o[k] for k in range(3)) for i in range(3)]
+    return pos + matrix_to_rotvec(_mat3_mul(r, rotvec_to_matrix(o[3:])))
+
+
 def _mat3_mul(a, b):
     return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
 
@@ -394,6 +401,7 @@ class FakeUR:
         self.t0 = time.monotonic()
         self.version = version
         self.q = list(HOME_Q)
+        self.tcp_offset = [0.0] * 6
         self.tcp = fk_ur5(self.q)
         self.tcp_speed = [0.0] * 6
         self.qd = [0.0] * 6
@@ -748,7 +756,7 @@ class FakeUR:
             self.tcp = list(value)
         else:
             self.q = list(value)
-            self.tcp = fk_ur5(self.q)
+            self.tcp = pose_compose(fk_ur5(self.q), self.tcp_offset)
         if idx != m.last_index:
             m.last_index = idx
             if m.progress_cb:
@@ -796,7 +804,7 @@ class FakeUR:
         asynchronous = bool(self._reg_i(1))
         if cmd in (1, 4):                       # moveJ / moveL_FK (q target)
             seg = (self._joint_segment(self.q, d[0:6], d[6], d[7]) if cmd == 1
-                   else self._linear_segment(self.tcp, fk_ur5(d[0:6]), d[6], d[7]))
+                   else self._linear_segment(self.tcp, pose_compose(fk_ur5(d[0:6]), self.tcp_offset), d[6], d[7]))
             self._halt_async()
             self._start_motion(CMD_NAMES[cmd], [seg], not asynchronous)
         elif cmd in (2, 3):                     # moveJ_IK / moveL (pose target)
@@ -847,6 +855,9 @@ class FakeUR:
             self._halt_motion(CMD_NAMES[cmd])
         elif cmd in (33, 34):                   # stopL / stopJ
             self._halt_motion(CMD_NAMES[cmd])
+        elif cmd == 29:                         # setTcp: the reported pose is the new TCP's
+            self.tcp_offset = [self._reg_d(i) for i in range(6)]
+            self.tcp = pose_compose(fk_ur5(self.q), self.tcp_offset)
         elif cmd == 31:
             self.protective_stop("triggerProtectiveStop")
         elif cmd == 255:                        # stopScript

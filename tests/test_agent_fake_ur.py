@@ -48,7 +48,13 @@ def test_a_job_printed_on_the_fake_controller(svc, fake, tmp_path):  # noqa: F81
         assert agent.journal.times_done(jid) == {k: 1 for k in range(n)}
         prog = program_of(svc, jid, tmp_path)
         # every waypoint of the plan reached the controller, in order (6 significant digits)
-        got = np.array([w["pose"] for c in fake.commands() if c["cmd"] in ("movePath", "moveL")
+        cmds = fake.commands()
+        names = [c["cmd"] for c in cmds if c["cmd"] in ("setTcp", "moveL", "moveJ", "movePath")]
+        assert names[:3] == ["setTcp", "moveL", "moveJ"]          # nozzle as TCP, retract, go to clearance
+        tool = np.asarray(cfg.calibration.tool_offset, float)
+        np.testing.assert_allclose(fake.commands("setTcp")[0]["pose"], [*(tool[:3] / 1000), *tool[3:]], atol=1e-9)
+        first_j = next(i for i, c in enumerate(cmds) if c["cmd"] == "moveJ")
+        got = np.array([w["pose"] for c in cmds[first_j:] if c["cmd"] in ("movePath", "moveL")
                         for w in (c["waypoints"] if c["cmd"] == "movePath" else [c])])
         want = prog.tcp.copy()
         want[:, :3] /= 1000.0
@@ -66,7 +72,7 @@ def test_a_job_printed_on_the_fake_controller(svc, fake, tmp_path):  # noqa: F81
         agent.close()
 
 
-def _agent_proc(svc, tmp_path, log_name):  # noqa: F811
+def _agent_proc(svc, tmp_path, log_name, machine="ur5-kill"):  # noqa: F811
     import sys
 
     from service_util import ROOT, Proc
@@ -74,7 +80,7 @@ def _agent_proc(svc, tmp_path, log_name):  # noqa: F811
     cfg.write_text(f"""
 [service]
 url = "{svc['url']}"
-machine_id = "ur5-kill"
+machine_id = "{machine}"
 key = "{svc['keys']['machine']}"
 [robot]
 host = "127.0.0.1"
@@ -143,3 +149,94 @@ def test_agent_killed_mid_job_never_repeats_a_layer(svc, fake, tmp_path):  # noq
         for p in (a1, a2):
             if p is not None:
                 p.stop()
+
+
+FAULTS = {
+    # fault name: (control-channel line that arms it, the fake's state event, accepted abort reasons)
+    "protective_stop": ('faults {"protective_stop_after_moves": 1}', "protective_stop", {"protective_stop"}),
+    "stream_stall": ("stall 0", "stream_stall", {"timeout", "connection_lost"}),
+    "refused_script": ('faults {"refuse_script_after_uploads": 0}', "script_refused", {"script_stopped"}),
+}
+
+
+@pytest.mark.parametrize("fault", sorted(FAULTS))
+def test_a_fault_mid_print_aborts_with_its_reason_and_nothing_moves_after(svc, fake, tmp_path, fault):  # noqa: F811
+    """A fault injected in the fake while the agent prints: the job ends ``aborted`` with the
+    reason and the layer, the extruder is switched off, and the controller receives no motion
+    command after the fault. A protective stop leaves the session intact and the agent waits; a
+    stall or a refused script abandons the ur_rtde session and the agent exits (status 75) for
+    its supervisor to start a fresh process. Once the operator clears the robot the agent is
+    ready again without moving; an operator resume then finishes the job, no layer done twice."""
+    import time
+
+    from test_ur_driver import MOTION_CMDS
+
+    from machine_agent.journal import Journal
+    arm, state_event, reasons = FAULTS[fault]
+    fake.restart({"time_scale": 200.0})
+    machine = f"ur5-{fault.replace('_', '-')}"
+    jid, n = planned_and_released(svc, machine=machine)
+    a = _agent_proc(svc, tmp_path, "agent.log", machine=machine)
+    try:
+        _wait_job(svc, jid, lambda j: j["state"] == "printing" and j["layers_done"] >= 2, 120, (a,))
+        fake.control(arm)
+        j = _wait_job(svc, jid, lambda j: j["state"] in ("aborted", "done"), 120, (a,))
+        assert j["state"] == "aborted", a.tail()
+        d = j["print_detail"]
+        assert d["reason"] in reasons, d
+        assert 2 <= d["layer"] < n and d["layer"] >= j["layers_done"] and d["motion"] >= 0, d
+        st = Journal(tmp_path / "journal.db").state(jid)
+        assert st.layers_done == j["layers_done"]
+        time.sleep(2.0)
+        if fault == "protective_stop":                   # the session is intact: the agent waits
+            assert a.alive(), a.tail()
+        else:                                            # an abandoned ur_rtde session: a new process
+            a.p.wait(60)                                 # is needed, the agent exits for its supervisor
+            assert a.p.returncode == 75, a.tail()
+            a.stop()
+            a = _agent_proc(svc, tmp_path, "agent2.log", machine=machine)
+            time.sleep(3.0)
+        log = fake.events()
+        i_fault = next(i for i, e in enumerate(log) if e["event"] == "state" and e["what"] == state_event)
+        if fault == "stream_stall":      # a stall is only seen after stall_timeout: count from the
+            i_fault = next(i for i, e in enumerate(log) if i > i_fault and e["event"] == "state"   # driver's
+                           and e["what"] == "script_stopped" and e.get("reason") == "dashboard stop")  # stop
+        after = [e for e in log[i_fault + 1:] if e["event"] == "command" and e["cmd"] in MOTION_CMDS]
+        assert not after, after[:3]
+        # the extruder was switched off (by the agent, or by the driver as it gave the session up)
+        pin = [e["value"] for e in log if e["event"] == "command" and e["cmd"] == "setStandardDigitalOut"
+               and e["pin"] == 1]
+        assert pin and pin[-1] is False
+        with client(svc, "operator") as c:
+            m = [m for m in c.get("/v1/machines").json() if m["id"] == machine][0]
+        assert m["state"] == "fault", m
+        assert job(svc, jid)["state"] == "aborted"       # nothing resumed it by itself
+        # the operator clears the robot, and the agent is ready again, still without moving
+        fake.control("clear_faults")
+        fake.control('faults {"time_scale": 200.0}')
+        fake.control("unstall")
+        fake.control("unlock")
+        _wait_machine(svc, machine, "idle", 60, a)
+        assert job(svc, jid)["state"] == "aborted"
+        assert not [e for e in fake.events()[i_fault + 1:] if e["event"] == "command" and e["cmd"] in MOTION_CMDS]
+        # an operator resume continues from the cut layer and finishes; no layer done twice
+        with client(svc, "operator") as c:
+            r = c.post(f"/v1/jobs/{jid}/resume", json={})
+            assert r.status_code == 200, r.text
+        j = _wait_job(svc, jid, lambda j: j["state"] in ("done", "aborted"), 240, (a,))
+        assert j["state"] == "done", a.tail()
+        assert Journal(tmp_path / "journal.db").times_done(jid) == {k: 1 for k in range(n)}
+    finally:
+        a.stop()
+
+
+def _wait_machine(svc, machine, state, timeout, proc):  # noqa: F811
+    import time
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        with client(svc, "operator") as c:
+            m = [m for m in c.get("/v1/machines").json() if m["id"] == machine][0]
+        if m["state"] == state:
+            return m
+        time.sleep(0.2)
+    raise AssertionError(f"machine {machine} is {m['state']}, not {state}\n{proc.tail()}")

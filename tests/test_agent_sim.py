@@ -14,6 +14,7 @@ from machine_agent.driver import SimDriver
 from machine_agent.extruder import SimExtruder
 from machine_agent.journal import Journal
 from machine_agent.program import load_program
+from planner import ur5
 from planner.machine_config import Ur5Calibration
 from service.settings import Settings
 from service.store import open_store
@@ -88,8 +89,19 @@ def test_a_released_job_is_printed_once(svc, tmp_path):
     assert agent.journal.times_done(jid) == {k: 1 for k in range(n)}
     # the executed path is the plan's waypoints (m), and the filament is the plan's E
     prog = program_of(svc, jid, tmp_path)
+    # the run starts with the nozzle as the TCP, a straight 20 mm retract along it, then a joint
+    # move to the plan's first waypoint (at clearance)
+    names = [c["method"] for c in drv.calls if c["method"] in SimDriver.MOVES or c["method"] == "set_tcp"]
+    assert names[:3] == ["set_tcp", "move_l", "move_j"]
+    tcp_call = next(c for c in drv.calls if c["method"] == "set_tcp")
+    cal = agent.cfg.calibration
+    np.testing.assert_allclose(tcp_call["offset"], [*(np.array(cal.tool_offset[:3]) / 1000), *cal.tool_offset[3:]])
+    lift = next(c for c in drv.calls if c["method"] == "move_l")
+    T0 = ur5.fk(cal.q_start) @ ur5.pose_to_matrix(np.asarray(cal.tool_offset, float))
+    np.testing.assert_allclose(np.asarray(lift["pose"][:3]) * 1000, T0[:3, 3] - 20.0 * T0[:3, 2], atol=1e-6)
+    first_j = next(i for i, c in enumerate(drv.calls) if c["method"] == "move_j")
     sent = np.vstack([np.asarray(c["waypoints"])[:, :6] if c["method"] == "move_path" else np.asarray(c["pose"])[None]
-                      for c in drv.calls if c["method"] in ("move_path", "move_l")])
+                      for c in drv.calls[first_j:] if c["method"] in ("move_path", "move_l")])
     want = prog.tcp.copy()
     want[:, :3] /= 1000.0
     np.testing.assert_allclose(sent, want, atol=1e-9)

@@ -552,8 +552,6 @@ def test_container_command_exists(services, tmp_path, service, options):
     cmd = command_of(services[service])
     sub = cmd[1]
     if sub not in _subcommands(tmp_path):
-        if sub == "agent":
-            pytest.xfail("the agent command lands with the machine-agent issue")
         pytest.fail(f"`hollowprint {sub}` does not exist (the {service} container runs {' '.join(cmd)})")
     res = _run([sub, "--help"], tmp_path)
     assert res.returncode == 0, res.stderr
