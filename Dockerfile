@@ -58,6 +58,9 @@ ENV PATH=/opt/venv/bin:$PATH \
     HOME=/app \
     HOLLOWPRINT_DATA_DIR=/app/hollowprint-data
 
+# the machine agent's journal and downloads (a named volume in docker-compose.yml)
+RUN mkdir -p /var/lib/hollowprint && chown 10001:10001 /var/lib/hollowprint
+
 WORKDIR /app
 USER 10001:10001
 

@@ -191,14 +191,20 @@ services:
         read_only: true
         bind:
           create_host_path: false
+      # the journal of executed layers must outlive the container (never print a layer twice)
+      - type: volume
+        source: agent-data
+        target: /var/lib/hollowprint
     depends_on:
       api:
         condition: service_healthy
     healthcheck:
-      disable: true                   # no HTTP port; restart: unless-stopped covers a crash
+      disable: true                   # no HTTP port; restart: unless-stopped covers a crash and
+                                      # the agent's exit 75 (a robot session it must rebuild)
     stop_grace_period: 30s
 
 volumes:
   pg-data:
   redis-data:
   minio-data:
+  agent-data:

@@ -81,15 +81,31 @@ class SerialExtruder:
                 import serial  # pyserial, only for this driver
             except ImportError as exc:
                 raise ExtruderError("the serial extruder needs pyserial (pip install pyserial)") from exc
-            stream = serial.Serial(port, baud, timeout=timeout)
-        self.s = stream
+            try:
+                stream = serial.Serial(port, baud, timeout=min(timeout, 0.5))
+            except serial.SerialException as exc:
+                raise ExtruderError(f"cannot open the extruder's serial port {port}: {exc}") from exc
+        self.s, self.timeout = stream, float(timeout)
         self._cmd("M83")                                   # relative extrusion
 
     def _cmd(self, line: str) -> None:
+        """Send one line and wait for its ``ok`` (``echo:``/``busy:`` lines in between are
+        progress; ``Error:``/``!!``, silence for ``timeout`` or an unknown reply is an error)."""
         self.s.write((line + "\n").encode())
-        reply = self.s.readline().decode(errors="replace").strip()
-        if not reply.startswith("ok"):
-            raise ExtruderError(f"extruder answered {reply!r} to {line!r}")
+        if hasattr(self.s, "flush"):
+            self.s.flush()
+        end = time.monotonic() + self.timeout
+        while True:
+            raw = self.s.readline()
+            reply = raw.decode(errors="replace").strip() if raw else ""
+            if reply.startswith("ok"):
+                return
+            if reply.startswith(("Error", "error", "!!")):
+                raise ExtruderError(f"extruder answered {reply!r} to {line!r}")
+            if reply and not reply.startswith(("echo:", "busy:", "//")):
+                raise ExtruderError(f"unexpected extruder reply {reply!r} to {line!r}")
+            if time.monotonic() > end:
+                raise ExtruderError(f"no 'ok' from the extruder within {self.timeout:g} s for {line!r}")
 
     def start(self, rate: float, filament: float) -> None:
         self._cmd(f"G1 E{filament:.5f} F{rate * 60.0:.3f}")

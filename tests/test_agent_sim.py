@@ -27,6 +27,7 @@ def svc(tmp_path_factory):
     env = service_env(d / "data")
     api, url = start_api(env, d / "api.log")
     keys = {r: create_key(env, r, f"{r}-k") for r in ("submitter", "operator", "machine")}
+    keys["machine2"] = create_key(env, "machine", "machine2-k")        # a second robot's agent
     settings = Settings(data_dir=d / "data")
     yield {"url": url, "keys": keys, "settings": settings, "dir": d, "api": api}
     api.stop()
@@ -36,21 +37,21 @@ def client(svc, role) -> httpx.Client:
     return httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys'][role]}"}, timeout=30)
 
 
-def planned_and_released(svc, machine="sim-1") -> tuple[str, int]:
+def planned_and_released(svc, machine="sim-1", pool=None) -> tuple[str, int]:
     mesh = tiny_column(svc["dir"] / "t.stl")
     with client(svc, "submitter") as c:
         jid = c.post("/v1/jobs", files={"file": ("t.stl", mesh.read_bytes())}, data={"params": FAST_PARAMS}).json()["id"]
     s = svc["settings"]
     assert run_plan(s, open_store(s), jid).status == "succeeded"
     with client(svc, "operator") as c:
-        r = c.post(f"/v1/jobs/{jid}/release", json={"machine": machine})
+        r = c.post(f"/v1/jobs/{jid}/release", json={"pool": pool} if pool else {"machine": machine})
         assert r.status_code == 200, r.text
         return jid, r.json()["summary"]["layers"]
 
 
-def make_agent(svc, tmp_path, driver=None, machine="sim-1") -> Agent:
+def make_agent(svc, tmp_path, driver=None, machine="sim-1", pool=None, key="machine") -> Agent:
     cfg = AgentConfig.from_mapping({
-        "service": {"url": svc["url"], "machine_id": machine, "key": svc["keys"]["machine"]},
+        "service": {"url": svc["url"], "machine_id": machine, "key": svc["keys"][key], "pool": pool},
         "robot": {"driver": "sim"}, "extruder": {"driver": "sim"},
         "agent": {"journal": str(tmp_path / "journal.db"), "work_dir": str(tmp_path / "work"), "renew_seconds": 1.0}})
     drv = driver or sim()
@@ -179,3 +180,73 @@ def test_the_journal_refuses_a_resume_into_executed_layers(svc, tmp_path):
     out = agent.run_once()                                          # the claim starts at layer 0
     assert out.status == "aborted" and out.reason == "JournalConflict" and out.detail["refused_before_motion"]
     assert not [c for c in drv.calls if c["method"] in SimDriver.MOVES]
+
+
+def test_operator_pause_holds_at_a_layer_boundary_and_resume_continues(svc, tmp_path):
+    """pause → the agent stops at the end of the current layer, at clearance, and moves nothing
+    until resume; resume → it continues with the next layer; every layer runs once."""
+    import threading
+    import time
+    jid, n = planned_and_released(svc, machine="sim-6")
+    drv = sim()
+    agent = make_agent(svc, tmp_path, drv, machine="sim-6")
+    real = agent.client.progress
+
+    def progress(job_id, token, layers_done, detail=None):
+        if layers_done == 2:                       # the operator presses pause during layer 1
+            with client(svc, "operator") as c:
+                assert c.post(f"/v1/jobs/{jid}/command", json={"command": "pause"}).status_code == 200
+        return real(job_id, token, layers_done, detail)
+    agent.client.progress = progress
+    box = {}
+    t = threading.Thread(target=lambda: box.setdefault("out", agent.run_once()))
+    t.start()
+    try:
+        end = time.monotonic() + 30
+        while agent.journal.state(jid).layers_done < 2 and time.monotonic() < end:
+            time.sleep(0.05)
+        time.sleep(0.3)
+        n_calls = len(drv.calls)
+        time.sleep(2.5)                                 # two lease renewals: still paused
+        assert len(drv.calls) == n_calls and t.is_alive()
+        assert agent.journal.state(jid).layers_done == 2 and agent.journal.state(jid).open_layer is None
+        assert job(svc, jid)["state"] == "printing"
+        with client(svc, "operator") as c:
+            assert c.post(f"/v1/jobs/{jid}/command", json={"command": "resume"}).status_code == 200
+        t.join(60)
+        assert not t.is_alive()
+    finally:
+        agent.client.progress = real
+    assert box["out"].status == "done" and box["out"].layers_done == n
+    assert agent.journal.times_done(jid) == {k: 1 for k in range(n)}
+    assert job(svc, jid)["state"] == "done"
+
+
+def test_two_agents_racing_for_a_pool_job_exactly_one_prints_it(svc, tmp_path):
+    """Two robots of one pool claim at the same moment: one prints the job, the other gets
+    nothing and moves nothing."""
+    import threading
+    jid, n = planned_and_released(svc, pool="race")
+    drivers = [sim(), sim()]
+    agents = [make_agent(svc, tmp_path / f"a{i}", drivers[i], machine=f"race-{i}", pool="race",
+                         key=("machine", "machine2")[i]) for i in range(2)]
+    outs: list = [None, None]
+    go = threading.Barrier(2)
+
+    def run(i):
+        go.wait()
+        outs[i] = agents[i].run_once()
+    ts = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+    for t in ts:
+        t.start()
+    for t in ts:
+        t.join(60)
+    winners = [i for i in range(2) if outs[i] is not None]
+    assert len(winners) == 1, outs
+    w, other = winners[0], 1 - winners[0]
+    assert outs[w].status == "done" and outs[w].layers_done == n
+    assert not [c for c in drivers[other].calls if c["method"] in SimDriver.MOVES]
+    assert agents[w].journal.times_done(jid) == {k: 1 for k in range(n)}
+    assert agents[other].journal.times_done(jid) == {}
+    j = job(svc, jid)
+    assert j["state"] == "done" and j["machine_id"] == f"race-{w}"

@@ -565,3 +565,14 @@ def test_container_command_exists(services, tmp_path, service, options):
             assert args.no_worker is True and args.host == "0.0.0.0" and args.port == 8000
         if sub == "worker":
             assert args.concurrency == 2
+
+
+def test_agent_example_config_is_valid_and_keeps_its_journal_on_a_volume(services):
+    """The shipped agent.example.toml parses, and its journal lives on the agent's named volume
+    (a recreated container must not forget which layers it printed)."""
+    from machine_agent.config import AgentConfig
+    cfg = AgentConfig.from_file(ROOT / "agent.example.toml")
+    assert cfg.robot.driver == "ur_rtde" and cfg.extruder.driver == "ur_analog"
+    targets = [dst for kind, _src, dst, _ro in volume_sources(services["agent"]) if kind == "volume"]
+    for path in (cfg.agent.journal, cfg.agent.work_dir):
+        assert any(str(path).startswith(t.rstrip("/") + "/") for t in targets), (path, targets)
