@@ -33,6 +33,8 @@ from .toolpath import LOOPS_SHARE, LayerLoops, filament_mass, plan_toolpath, pri
 from .toolpath_io import write_toolpath
 from .ur5_program import build_ur5_program, write_ur5_program
 from .verify import verify_layers
+from .viewer_data import FILE_NAME as VIEWER_FILE
+from .viewer_data import build_viewer_data, write_viewer_data
 
 StageProgress = Callable[[str, float, str], None]
 #: ``loops_mapper(materials, w1, progress) -> loops``: see :func:`plan_file`
@@ -146,7 +148,11 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
 
         t = stage("previews")
         files.update({f"preview_{k}": v for k, v in render_previews(layers_doc, out, toolpath=tp).items()})
-        done("previews", t, "3 images")
+        viewer_stats = {"material_saved_pct": 100 * hcheck["hollow_volume"] / intake.part.volume,
+                        "print_time_s": print_time(tp), "filament_mm": float(tp.e.sum())}
+        files["viewer"] = write_viewer_data(out / VIEWER_FILE,
+                                            build_viewer_data(intake.part, layers, hol, tp, viewer_stats))
+        done("previews", t, "3 images, viewer data")
     except PlanError as exc:
         _write(out, "report", {"schema": SCHEMA_REPORT, "ok": False, "error": exc.to_dict(), "timings": timings,
                                "files": {k: v.name for k, v in files.items()}})

@@ -7,7 +7,8 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
 
-from .api import artefacts, jobs, machines, ops
+from . import web
+from .api import artefacts, feed, jobs, machines, ops
 from .auth import KeyChecker
 from .db import migrate
 from .errors import install_handlers
@@ -53,7 +54,9 @@ def create_app(settings: Settings | None = None, celery_app=None) -> FastAPI:
     app.include_router(jobs.router, prefix="/v1")
     app.include_router(artefacts.router, prefix="/v1")
     app.include_router(machines.router, prefix="/v1")
+    app.include_router(feed.router)
     app.include_router(ops.router)
+    web.mount(app)                       # the web UI at /ui/ (no separate server)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_upload_bytes + 64 * 1024,
                        applies_to=lambda path: path.startswith("/v1/"))
     app.add_middleware(MetricsMiddleware)

@@ -300,3 +300,12 @@ def stale_queued(s: Session, requeue_after: float, now: datetime | None = None) 
         if (job.enqueued_at or job.created_at) + timedelta(seconds=wait) < now:
             out.append(job)
     return out
+
+
+def changed_since(s: Session, principal, since: datetime, limit: int = 200) -> list[Job]:
+    """Jobs visible to ``principal`` changed at or after ``since``, oldest change first (the
+    change feed of ``GET /v1/events``; ``jobs.updated_at`` is indexed)."""
+    q = select(Job).where(Job.updated_at >= since)
+    if not principal.sees_all_jobs:
+        q = q.where(Job.owner == principal.key_id)
+    return list(s.scalars(q.order_by(Job.updated_at, Job.id).limit(limit)))

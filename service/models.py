@@ -79,7 +79,7 @@ class Job(Base):
     id: Mapped[str] = mapped_column(String(32), primary_key=True)
     state: Mapped[str] = mapped_column(String(16), index=True)
     created_at: Mapped[datetime] = mapped_column(default=utcnow, index=True)
-    updated_at: Mapped[datetime] = mapped_column(default=utcnow)
+    updated_at: Mapped[datetime] = mapped_column(default=utcnow, index=True)   # the UI's change feed
     version: Mapped[int] = mapped_column(Integer, default=0)             # bumped on every change (SSE)
     owner: Mapped[str] = mapped_column(String(16), index=True)           # API key id ("local" keyless)
     name: Mapped[str] = mapped_column(String(200))                       # display name of the upload

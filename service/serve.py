@@ -20,6 +20,16 @@ from .settings import Settings
 log = logging.getLogger("hollowprint.serve")
 
 
+def _die_with_parent() -> None:
+    """In the forked child before exec: SIGTERM when the API process dies, however it dies
+    (a SIGKILLed API must not leave an orphaned worker). Linux ``prctl(PR_SET_PDEATHSIG)``."""
+    try:
+        import ctypes
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)      # PR_SET_PDEATHSIG = 1
+    except (OSError, AttributeError):
+        pass                                                                    # not Linux: best effort
+
+
 class WorkerSupervisor(threading.Thread):
     def __init__(self, concurrency: int, env: dict[str, str]) -> None:
         super().__init__(daemon=True, name="worker-supervisor")
@@ -32,7 +42,7 @@ class WorkerSupervisor(threading.Thread):
         backoff = 1.0
         while not self.stopping.is_set():
             t0 = time.monotonic()
-            self.proc = subprocess.Popen(self.cmd, env=self.env, start_new_session=True)
+            self.proc = subprocess.Popen(self.cmd, env=self.env, start_new_session=True, preexec_fn=_die_with_parent)
             rc = self.proc.wait()
             if self.stopping.is_set():
                 return
@@ -78,7 +88,8 @@ def serve(settings: Settings, *, worker: bool = True, concurrency: int = 1, log_
     if worker:
         sup = WorkerSupervisor(concurrency, env)
         sup.start()
-    print(f"hollowprint: API on http://{settings.host}:{settings.port}  (auth {'on' if settings.auth else 'off'})",
+    print(f"hollowprint: API on http://{settings.host}:{settings.port}  (auth {'on' if settings.auth else 'off'}); "
+          f"web UI at http://{settings.host}:{settings.port}/ui/",
           flush=True)
     print(f"hollowprint: database {settings.database_url}", flush=True)
     print(f"hollowprint: artefacts in {settings.store_url}", flush=True)
@@ -88,10 +99,11 @@ def serve(settings: Settings, *, worker: bool = True, concurrency: int = 1, log_
     try:
         if api_processes > 1:        # each process builds the app from the (exported) settings
             uvicorn.run("service.app:create_app", factory=True, workers=api_processes, host=settings.host,
-                        port=settings.port, log_level=log_level, access_log=False)
+                        port=settings.port, log_level=log_level, access_log=False, timeout_graceful_shutdown=5)
         else:
+            # open event streams (the web UI) would hold a graceful shutdown forever: 5 s at most
             uvicorn.run(create_app(settings), host=settings.host, port=settings.port, log_level=log_level,
-                        access_log=False)
+                        access_log=False, timeout_graceful_shutdown=5)
     finally:
         if sup is not None:
             sup.stop()

@@ -29,7 +29,7 @@ def test_schemathesis_finds_no_server_error(tmp_path):
                            "status_code_conformance",
                "-n", "25", "--max-time", budget, "--request-timeout", "15", "--seed", "20261214",
                # the SSE stream stays open until a job ends; it is tested in test_service_api.py
-               "--exclude-path", "/v1/jobs/{job_id}/events"]
+               "--exclude-path", "/v1/jobs/{job_id}/events", "--exclude-path", "/v1/events"]
         out = subprocess.run(cmd, capture_output=True, text=True, timeout=int(budget) + 120,
                              env={**os.environ, "SCHEMATHESIS_TELEMETRY": "false"})
         tail = "\n".join(out.stdout.splitlines()[-60:])

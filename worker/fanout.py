@@ -18,9 +18,9 @@ from collections.abc import Callable
 from datetime import timedelta
 
 import numpy as np
-from planner.fanout import chunk_ranges, compute_chunk, decode_chunk, encode_materials
 from sqlalchemy import and_, or_, select, update
 
+from planner.fanout import chunk_ranges, compute_chunk, decode_chunk, encode_materials
 from service.db import session_scope
 from service.models import FanoutChunk, Job, utcnow
 from service.store import ArtefactStore

@@ -33,7 +33,7 @@ log = logging.getLogger("hollowprint.worker")
 CONTENT_TYPES = {".json": "application/json", ".gcode": "text/x-gcode", ".png": "image/png",
                  ".npz": "application/octet-stream", ".stl": "model/stl", ".obj": "model/obj",
                  ".ply": "application/octet-stream", ".off": "application/octet-stream",
-                 ".3mf": "model/3mf"}
+                 ".3mf": "model/3mf", ".bin": "application/octet-stream"}
 
 
 class Stop(Exception):

@@ -1,0 +1,250 @@
+"""The web UI in a real headless browser (Debian chromium driven by playwright) against the
+service in embedded mode (SQLite, local store, embedded worker, auth on): sign in, upload the
+example column, watch the progress reach 100 %, open the job, move the layer slider, see the
+viewer render (a non-blank screenshot), download an artefact; junk is rejected with the
+server's message; a submitter sees no operator actions, an operator does."""
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from service_util import ROOT, create_key, service_env, start_api
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+try:
+    from playwright.sync_api import expect, sync_playwright
+except ImportError as exc:  # pragma: no cover - depends on the environment
+    if os.environ.get("CI") == "true":
+        pytest.fail(f"playwright must be installed in CI: {exc}", pytrace=False)
+    pytest.skip(f"playwright is not installed ({exc})", allow_module_level=True)
+if CHROMIUM is None:  # pragma: no cover
+    if os.environ.get("CI") == "true":
+        pytest.fail("chromium is missing: apt-get install chromium (scripts/test.sh does this)", pytrace=False)
+    pytest.skip("chromium is not installed (apt-get install chromium)", allow_module_level=True)
+
+pytestmark = pytest.mark.slow
+EXAMPLE = ROOT / "planner" / "data" / "example_column.stl"
+LAUNCH_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"]
+
+
+@pytest.fixture(scope="module")
+def svc(tmp_path_factory):
+    d = tmp_path_factory.mktemp("webui")
+    env = service_env(d / "data")
+    keys = {r: create_key(env, r, f"{r}-ui") for r in ("submitter", "operator", "machine")}
+    api, url = start_api(env, d / "api.log", worker=True)
+    yield {"url": url, "keys": keys, "dir": d, "api": api}
+    api.stop()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=LAUNCH_ARGS)
+        yield b
+        b.close()
+
+
+@pytest.fixture
+def page(browser, svc):
+    ctx = browser.new_context(viewport={"width": 1280, "height": 900}, accept_downloads=True)
+    pg = ctx.new_page()
+    pg.errors = []
+    pg.on("pageerror", lambda e: pg.errors.append(str(e)))
+    pg.on("console", lambda m: pg.errors.append(m.text) if m.type == "error"
+          and not m.text.startswith("Failed to load resource") else None)       # those come with their URL:
+    pg.on("response", lambda r: pg.errors.append(f"{r.status} {r.url}") if r.status >= 400 else None)
+    pg.set_default_timeout(20_000)
+    yield pg
+    ctx.close()
+
+
+def sign_in(pg, svc, role: str) -> None:
+    pg.goto(svc["url"] + "/ui/")
+    pg.get_by_label("API key").fill(svc["keys"][role])
+    pg.get_by_role("button", name="Sign in").click()
+    expect(pg.locator("#who")).to_contain_text(role)
+
+
+def non_blank(png: bytes) -> tuple[int, float]:
+    """(distinct colours, fraction of pixels unlike the most common colour) of a PNG."""
+    from PIL import Image
+    a = np.asarray(Image.open(io.BytesIO(png)).convert("RGB")).reshape(-1, 3)
+    colours, counts = np.unique(a, axis=0, return_counts=True)
+    return len(colours), 1.0 - counts.max() / counts.sum()
+
+
+def test_a_wrong_key_is_refused_with_the_reason(page, svc):
+    page.goto(svc["url"] + "/ui/")
+    page.get_by_label("API key").fill("hp_nope_nope")
+    page.get_by_role("button", name="Sign in").click()
+    expect(page.locator("#signin-error")).to_contain_text("Key refused")
+    assert svc["keys"]["submitter"] not in page.url
+
+
+def test_upload_watch_progress_open_the_job_view_it_and_download(page, svc, tmp_path):
+    sign_in(page, svc, "submitter")
+    assert "hp_" not in page.url                                        # the key never goes in a URL
+    page.locator("#nav").get_by_role("link", name="New job").click()
+    page.locator("#mesh").set_input_files(str(EXAMPLE))
+    expect(page.locator("#file-name")).to_contain_text("example_column.stl")
+    page.locator("summary", has_text="Intake and search settings").click()
+    page.get_by_label("skeleton samples").fill("300")                   # a quicker skeleton
+    page.get_by_role("button", name="Plan it").click()
+    page.wait_for_url("**/ui/#/jobs/*")
+    job_id = page.url.rsplit("/", 1)[1]
+    # live progress over SSE up to 100 %, then the figures and the viewer
+    expect(page.locator(".job-head .badge")).to_have_text("succeeded", timeout=240_000)
+    expect(page.locator(".job-head [role=progressbar]")).to_have_attribute("aria-valuenow", "100")
+    expect(page.locator('[data-figure="Material saved"]')).to_contain_text("%")
+    expect(page.locator("#viewer-status")).to_have_attribute("data-ready", "1", timeout=60_000)
+    page.wait_for_timeout(300)
+    colours, frac = non_blank(page.locator("#viewer").screenshot())
+    assert colours > 50 and frac > 0.02, (colours, frac)
+    # the layer slider: keyboard and value changes move the view and its label
+    slider = page.locator("#layer-slider")
+    n_layers = int(slider.get_attribute("max")) + 1
+    assert n_layers > 100
+    full = page.evaluate("window.hollowprintViewer.stats()")
+    slider.focus()
+    page.keyboard.press("Home")
+    expect(page.locator("#layer-label")).to_contain_text(f"Layer 1 of {n_layers}")
+    low = page.evaluate("window.hollowprintViewer.stats()")
+    assert low["segmentsDrawn"] < full["segmentsDrawn"]
+    shot_low = page.locator("#viewer").screenshot()
+    slider.fill(str(n_layers // 2))
+    expect(page.locator("#layer-label")).to_contain_text(f"Layer {n_layers // 2 + 1} of {n_layers}")
+    mid = page.evaluate("window.hollowprintViewer.stats()")
+    assert low["segmentsDrawn"] < mid["segmentsDrawn"] < full["segmentsDrawn"]
+    assert page.locator("#viewer").screenshot() != shot_low
+    shot_mid = page.locator("#viewer").screenshot()
+    page.select_option("#color-mode", "thickness")
+    page.wait_for_timeout(200)
+    assert page.locator("#viewer").screenshot() != shot_mid                 # recoloured
+    page.locator("#show-mesh").uncheck()
+    page.wait_for_timeout(200)
+    assert non_blank(page.locator("#viewer").screenshot())[1] > 0.01       # paths alone still draw
+    # a download, byte-identical to the stored artefact
+    with page.expect_download() as dl:
+        page.locator('[data-artefact="report"] button').click()
+    path = tmp_path / "report.json"
+    dl.value.save_as(path)
+    report = json.loads(path.read_text())
+    assert report["ok"] is True
+    import httpx
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['submitter']}"}) as c:
+        art = [a for a in c.get(f"/v1/jobs/{job_id}").json()["artefacts"] if a["name"] == "report"][0]
+    assert hashlib.sha256(path.read_bytes()).hexdigest() == art["sha256"]
+    # a submitter sees no operator actions
+    assert page.locator("#operator-actions").is_hidden()
+    assert page.locator("#release").count() == 0
+    # the job list shows it, live
+    page.locator("#nav").get_by_role("link", name="Jobs").click()
+    expect(page.locator(f'tr[data-job="{job_id}"] .badge')).to_have_text("succeeded")
+    assert not page.errors, page.errors
+    svc["job_id"] = job_id
+
+
+def test_junk_is_rejected_with_the_servers_message(page, svc, tmp_path):
+    sign_in(page, svc, "submitter")
+    junk = tmp_path / "junk.stl"
+    junk.write_bytes(b"solid junk\n this is not a mesh at all \x00\x01\x02" * 10)
+    page.goto(svc["url"] + "/ui/#/new")
+    page.locator("#mesh").set_input_files(str(junk))
+    page.get_by_role("button", name="Plan it").click()
+    err = page.locator("#form-error")
+    expect(err).to_contain_text("Rejected (4")
+    import httpx
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['submitter']}"}) as c:
+        r = c.post("/v1/jobs", files={"file": ("junk.stl", junk.read_bytes())})
+    assert 400 <= r.status_code < 500
+    expect(err).to_contain_text(r.json()["error"]["message"][:60])
+    assert page.url.endswith("#/new")                                   # nothing was created
+
+
+def test_inline_validation_blocks_a_bad_parameter_before_upload(page, svc):
+    sign_in(page, svc, "submitter")
+    page.goto(svc["url"] + "/ui/#/new")
+    sent = []
+    page.on("request", lambda r: sent.append(r.url) if r.method == "POST" else None)
+    page.locator("#mesh").set_input_files(str(EXAMPLE))
+    field = page.get_by_label("nozzle diameter")
+    field.fill("-1")
+    expect(page.locator("#p-nozzle_diameter-err")).to_contain_text("must be > 0")
+    assert field.get_attribute("aria-invalid") == "true"
+    page.get_by_role("button", name="Plan it").click()
+    expect(page.locator("#form-error")).to_contain_text("Fix the highlighted parameters")
+    assert not sent
+    field.fill("0.4")
+    expect(page.locator("#p-nozzle_diameter-err")).to_have_text("")
+
+
+def test_an_operator_sees_actions_and_the_machines(page, svc):
+    import httpx
+    job_id = svc.get("job_id")
+    if job_id is None:
+        pytest.skip("needs the job of the upload test")
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['machine']}"}) as c:
+        assert c.post("/v1/machines", json={"machine_id": "ur5-ui", "pool": "cell-ui",
+                                            "info": {"agent": "test"}}).status_code in (200, 201)
+        c.post("/v1/machines/ur5-ui/heartbeat", json={"state": "idle"})
+    sign_in(page, svc, "operator")
+    page.goto(svc["url"] + f"/ui/#/jobs/{job_id}")
+    actions = page.locator("#operator-actions")
+    expect(actions).to_be_visible()
+    page.select_option("#release-machine", "machine:ur5-ui")
+    page.locator("#release").click()
+    expect(page.locator(".job-head .badge")).to_have_text("released")
+    page.locator("#nav").get_by_role("link", name="Machines").click()
+    row = page.locator('tr[data-machine="ur5-ui"]')
+    expect(row).to_contain_text("cell-ui")
+    expect(row.locator(".badge")).to_have_text("idle")
+
+
+def test_the_page_is_usable_on_a_tablet_with_the_keyboard(browser, svc):
+    ctx = browser.new_context(viewport={"width": 800, "height": 1180}, has_touch=True, is_mobile=True)
+    pg = ctx.new_page()
+    try:
+        pg.goto(svc["url"] + "/ui/")
+        expect(pg.locator("#apikey")).to_be_focused()                   # ready to type
+        first = pg.evaluate("[...document.querySelectorAll('a[href],button,input,select,[tabindex]')]"
+                            ".find(e => e.tabIndex >= 0 && !e.closest('[hidden]')).className")
+        assert first == "skip"                                          # a skip link comes first
+        pg.keyboard.type(svc["keys"]["submitter"])
+        pg.keyboard.press("Enter")
+        expect(pg.locator("#who")).to_contain_text("submitter")
+        width = pg.evaluate("document.documentElement.scrollWidth")
+        assert width <= 800, f"horizontal scrolling on a tablet: {width}px"
+        pg.goto(svc["url"] + "/ui/#/new")
+        drop = pg.locator("#drop")
+        drop.focus()
+        assert pg.evaluate("document.activeElement.id") == "drop"
+        for inp in pg.locator("form#new-job input:not([type=file]), form#new-job select").all():
+            iid = inp.get_attribute("id")
+            assert iid and pg.locator(f'label[for="{iid}"]').count() == 1, f"input {iid} has no label"
+    finally:
+        ctx.close()
+
+
+def test_the_ui_is_served_with_a_strict_content_security_policy(svc):
+    import httpx
+    r = httpx.get(svc["url"] + "/ui/")
+    csp = r.headers["content-security-policy"]
+    assert "script-src 'self' 'sha256-" in csp and "unsafe" not in csp
+    assert httpx.get(svc["url"] + "/", follow_redirects=False).headers["location"] == "/ui/"
+    assert httpx.get(svc["url"] + "/ui/static/vendor/three/three.module.min.js").status_code == 200
+    assert httpx.get(svc["url"] + "/ui/static/../../v1/jobs").status_code in (401, 404)
+
+
+def test_no_request_leaves_the_loopback(svc):
+    """Everything the page loads comes from the service itself (vendored, offline)."""
+    html = Path(ROOT / "service" / "web" / "index.html").read_text()
+    assert "http://" not in html and "https://" not in html
+    for f in (ROOT / "service" / "web" / "static").glob("*.js"):
+        assert "https://" not in f.read_text().replace("https://threejs.org", ""), f
