@@ -10,7 +10,7 @@ import trimesh
 
 from planner.cone import SupportCone
 from planner.intake import intake_bytes
-from planner.section import section_polygons, section_segments, section_area_moments
+from planner.section import section_area_moments, section_polygons, section_segments
 from planner.volume import volume_below
 
 

@@ -376,7 +376,7 @@ def test_walls_keep_min_wall(hollow_plan, name, mode):
     surface = P.mesh()
     # 0.04 mm: the planner offsets with 4 segments per quarter circle (chord error ≈ 0.03 mm at 0.4 mm)
     bad = []
-    for i, (R, H) in enumerate(zip(P.region, P.hollow)):
+    for i, H in enumerate(P.hollow):
         if H.is_empty:
             continue
         segs = trimesh.intersections.mesh_plane(surface, P.N[i], P.O[i])

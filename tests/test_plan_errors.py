@@ -7,8 +7,8 @@ import pytest
 
 from planner.errors import ParameterError
 from planner.machine_config import MachineConfig
-from planner.pipeline import plan_file
 from planner.params import PlanParams
+from planner.pipeline import plan_file
 from service.cli import main
 from tests.meshgen import tapered_column
 

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from tests.conftest import CHECKER, run_checker, shared_mesh
 from tests import plan_checks
+from tests.conftest import CHECKER, run_checker, shared_mesh
 
 pytestmark = pytest.mark.slow
 

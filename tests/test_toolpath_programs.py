@@ -19,7 +19,7 @@ import contextlib
 import fcntl
 import json
 import math
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -92,12 +92,12 @@ def plan_dir(plan_cache, tmp_path_factory, worker_id):
 
 # --- artefact readers -------------------------------------------------------------------------------
 
-@lru_cache(maxsize=None)
+@cache
 def _layers_doc(out: str) -> dict:
     return json.loads((Path(out) / "layers.json").read_text())
 
 
-@lru_cache(maxsize=None)
+@cache
 def _toolpath(out: str):
     d = Path(out)
     path = d / "toolpath.npz" if (d / "toolpath.npz").exists() else d / "toolpath.json"
@@ -113,12 +113,12 @@ def _toolpath_rounding(out: str) -> float:
     return 0.0 if (Path(out) / "toolpath.npz").exists() else 0.5e-6
 
 
-@lru_cache(maxsize=None)
+@cache
 def _gcode(out: str):
     return parse_gcode(Path(out) / "program.gcode")
 
 
-@lru_cache(maxsize=None)
+@cache
 def _ur5(out: str) -> tuple[dict, dict]:
     d = Path(out)
     if (d / "ur5_program.npz").exists():
@@ -259,8 +259,8 @@ def _excluded(cov: list[dict]) -> list[dict]:
 
 def _case(key: str, check: str):
     marks = [pytest.mark.slow] if key != "example" else []
-    return pytest.param(key, check, id=f"{dict(example='example_column', bent='bent_column', open='open_bent_column')[key]}-{check}",
-                        marks=marks)
+    names = dict(example="example_column", bent="bent_column", open="open_bent_column")
+    return pytest.param(key, check, id=f"{names[key]}-{check}", marks=marks)
 
 
 # The order of the first tests matters for the run time only: with ``-n 2`` xdist hands each
