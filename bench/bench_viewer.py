@@ -45,7 +45,7 @@ MEASURE = """async (url) => {
     viewer.render(); sync();
     const t4 = performance.now();
     const L = data.counts.layers, calls = [], frames = [];
-    for (let i = 0; i < 50; i++) {
+    for (let i = 0; i < 50; i++) {           // a slider drag: frames while interacting
         const k = Math.floor((((i * 37) % 50) + 0.5) / 50 * L);
         const a = performance.now();
         viewer.setLayer(k);
@@ -54,6 +54,12 @@ MEASURE = """async (url) => {
         frames.push(performance.now() - b);
         calls.push(b - a);
     }
+    const coarse = viewer.stats().coarse, stride = viewer.stats().coarseStride;
+    await new Promise((r) => setTimeout(r, 400));     // the drag pauses: full detail again
+    const r0 = performance.now();
+    viewer.render(); sync();
+    const refine = performance.now() - r0;
+    const refined = !viewer.stats().coarse;
     const modes = {};
     for (const m of ["thickness", "kind", "direction"]) {
         const a = performance.now(); viewer.setColorMode(m); viewer.render(); sync(); modes[m] = performance.now() - a;
@@ -61,6 +67,7 @@ MEASURE = """async (url) => {
     return { points: data.counts.path_points, layers: L, bytes: data.byteLength, fetchParse: t1 - t0, parse: p1 - p0,
              setData: t2 - t1, firstFrame: t3 - t2, steadyFrame: t4 - t3,
              setLayerCall: median(calls), setLayerFrame: median(frames), colorMode: modes,
+             coarse, stride, refine, refined,
              webgl: gl.getParameter(gl.VERSION), gpu: info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : "?" };
 }"""
 
@@ -70,11 +77,14 @@ def main() -> None:
     ap.add_argument("--layers", type=int, default=BIG["layers"])
     ap.add_argument("--loops", type=int, default=BIG["loops"])
     ap.add_argument("--points-per-loop", type=int, default=BIG["points_per_loop"])
+    ap.add_argument("--file", type=Path, help="a real viewer.bin (e.g. from hollowprint plan) instead of the "
+                                              "synthetic one")
     args = ap.parse_args()
     from playwright.sync_api import sync_playwright
 
     t = time.perf_counter()
-    blob = viewer_bin(layers=args.layers, loops=args.loops, points_per_loop=args.points_per_loop)
+    blob = (args.file.read_bytes() if args.file else
+            viewer_bin(layers=args.layers, loops=args.loops, points_per_loop=args.points_per_loop))
     gen_s = time.perf_counter() - t
     with tempfile.TemporaryDirectory() as tmp, serve_static(ROOT / "service/web/static", Path(tmp), {"big.bin": blob}) as base, \
             sync_playwright() as p:
@@ -93,7 +103,9 @@ def main() -> None:
     print(f"  fetch+parse      {r['fetchParse']:.0f} ms   (parse alone {r['parse']:.1f} ms)")
     print(f"  setData          {r['setData']:.0f} ms")
     print(f"  first frame      {r['firstFrame']:.0f} ms   (steady frame {r['steadyFrame']:.0f} ms)")
-    print(f"  setLayer median  {r['setLayerCall']:.3f} ms call, {r['setLayerFrame']:.0f} ms call+frame (50 moves)")
+    print(f"  setLayer median  {r['setLayerCall']:.3f} ms call, {r['setLayerFrame']:.0f} ms call+frame (50 moves; "
+          f"{'coarse, every ' + str(r['stride']) + ' points' if r['coarse'] else 'full detail'})")
+    print(f"  after the drag   {r['refine']:.0f} ms full-detail frame ({'refined' if r['refined'] else 'still coarse'})")
     print("  setColorMode     " + ", ".join(f"{m} {ms:.0f} ms" for m, ms in r["colorMode"].items()) + " (incl. frame)")
 
 

@@ -196,7 +196,8 @@ def test_visibility_and_highlight(viewer_page):
     no_hollow = stats(page)
     assert no_hollow["contourSegmentsDrawn"] < base["contourSegmentsDrawn"]
     js(page, "() => window.hp.viewer.setVisible({ hollow: true })")
-    assert stats(page) == {**base, "frames": stats(page)["frames"], "lastFrameMs": stats(page)["lastFrameMs"]}
+    now = stats(page)
+    assert now == {**base, **{k: now[k] for k in ("frames", "lastFrameMs", "fullFrameMs")}}
 
     full = pixels(page)
     js(page, "() => window.hp.viewer.setVisible({ mesh: false })")

@@ -48,6 +48,12 @@ export class ViewerDataError extends Error {
   }
 }
 
+/** Print segments drawn while the view is being moved when a full frame is slow (software
+ *  rendering, weak GPUs); the full plan is drawn again once the interaction pauses. */
+const COARSE_BUDGET = 80000;
+const INTERACTIVE_MS = 50;          // a full frame slower than this switches interaction to coarse
+const REFINE_AFTER_MS = 250;
+
 function corrupt(msg) {
   throw new ViewerDataError(`viewer data is corrupt or unsupported: ${msg}`);
 }
@@ -272,7 +278,35 @@ function buildPathIndex(layer, kind, L) {
       it[s + 1] = i;
     }
   }
-  return { print: { index: ip, ends: cp }, travel: { index: it, ends: ct } };
+  return { print: { index: ip, ends: cp }, travel: { index: it, ends: ct }, coarse: coarsePrintIndex(ip, cp, L) };
+}
+
+/** A coarse copy of the print segments for frames during interaction on slow renderers: each
+ *  run of consecutive print segments of a layer becomes chords over every `stride` points
+ *  (continuous lines, not dashes); null when the plan is small enough to draw in full. */
+function coarsePrintIndex(ip, ends, L) {
+  const n = ip.length / 2;
+  const stride = Math.ceil(n / COARSE_BUDGET);
+  if (stride <= 1) return null;
+  const out = new Uint32Array(2 * n);                 // at most one chord per segment
+  const cends = new Uint32Array(L + 1);
+  let m = 0;
+  for (let k = 0; k < L; k++) {
+    let start = -1, last = -1, count = 0;
+    for (let s = ends[k]; s < ends[k + 1]; s++) {
+      const a = ip[2 * s], b = ip[2 * s + 1];
+      if (a !== last) {                              // a new run
+        if (start >= 0 && last !== start) { out[2 * m] = start; out[2 * m + 1] = last; m++; }
+        start = a;
+        count = 0;
+      }
+      last = b;
+      if (++count === stride) { out[2 * m] = start; out[2 * m + 1] = b; m++; start = b; count = 0; }
+    }
+    if (start >= 0 && last !== start) { out[2 * m] = start; out[2 * m + 1] = last; m++; }
+    cends[k + 1] = m;
+  }
+  return { index: out.slice(0, 2 * m), ends: cends, stride };
 }
 
 /** Closed-loop segment pairs of the contours, sorted by layer, split region (0) / hollow (1). */
@@ -478,7 +512,7 @@ export function createViewer(container, options = {}) {
 
   const controls = new OrbitControls(camera, canvas);
   controls.enableDamping = false;
-  controls.addEventListener("change", () => requestRender());
+  controls.addEventListener("change", () => { if (!interacting()) requestRender(); });
 
   const meshMaterial = new THREE.MeshPhongMaterial({
     color: MESH_COLOR, transparent: true, opacity: 0.22, depthWrite: false, side: THREE.DoubleSide, flatShading: true, shininess: 10,
@@ -496,6 +530,7 @@ export function createViewer(container, options = {}) {
     layer: -1,
     highlight: null,
     colorMode: "direction",
+    coarse: false,
     visible: { mesh: true, paths: true, contours: true, hollow: true, travel: false },
   };
   let data = null;
@@ -503,8 +538,23 @@ export function createViewer(container, options = {}) {
   let grid = null;
   let frameRequest = 0;
   let lastFrameMs = 0;
+  let fullFrameMs = 0;
   let frames = 0;
   let disposed = false;
+  let refineTimer = 0;
+  const syncPixel = new Uint8Array(4);
+
+  /** An interaction frame: on a slow renderer draw the coarse paths until it pauses. Returns
+   *  true when it (re)applied the state itself. */
+  function interacting() {
+    if (!plan || !plan.printCoarse || fullFrameMs < INTERACTIVE_MS) return false;
+    clearTimeout(refineTimer);
+    refineTimer = setTimeout(() => { state.coarse = false; apply(); }, REFINE_AFTER_MS);
+    if (state.coarse) return false;
+    state.coarse = true;
+    apply();
+    return true;
+  }
 
   function requestRender() {
     if (!frameRequest && !disposed) {
@@ -523,7 +573,14 @@ export function createViewer(container, options = {}) {
     }
     const t0 = performance.now();
     renderer.render(scene, camera);
+    if (!state.coarse && plan && plan.printCoarse) {
+      // the GPU's share of a full frame shows only when it is waited for: a 1-pixel read does
+      // that, so the decision to draw coarse frames during interaction sees the real cost
+      const gl = renderer.getContext();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
+    }
     lastFrameMs = performance.now() - t0;
+    if (!state.coarse) fullFrameMs = lastFrameMs;
     frames++;
   }
 
@@ -612,6 +669,8 @@ export function createViewer(container, options = {}) {
     const paths = buildPathIndex(arrays.path_layer, arrays.path_kind, L);
     plan.print = lineGroup(pathPos, color, paths.print, materials.path, materials.pathHighlight, 1);
     plan.travel = lineGroup(pathPos, color, paths.travel, materials.path, materials.pathHighlight, 1);
+    plan.printCoarse = paths.coarse ? lineGroup(pathPos, color, paths.coarse, materials.path, materials.pathHighlight, 1) : null;
+    if (plan.printCoarse) plan.printCoarse.stride = paths.coarse.stride;
     const contourPos = new THREE.BufferAttribute(arrays.contour_position, 3);
     const contours = buildContourIndex(arrays.contour_offsets, arrays.contour_layer, arrays.contour_kind, L);
     plan.region = lineGroup(contourPos, null, contours.region, materials.region, materials.regionHighlight, 2);
@@ -663,7 +722,9 @@ export function createViewer(container, options = {}) {
       grp.overlay.visible = on && h !== null;
       if (h !== null) grp.overlay.geometry.setDrawRange(2 * grp.ends[h], 2 * (grp.ends[h + 1] - grp.ends[h]));
     };
-    set(plan.print, vis.paths);
+    const coarse = state.coarse && !!plan.printCoarse;
+    set(plan.print, vis.paths && !coarse);
+    if (plan.printCoarse) set(plan.printCoarse, vis.paths && coarse);
     set(plan.travel, vis.paths && vis.travel);
     set(plan.region, vis.contours);
     set(plan.hollow, vis.hollow);
@@ -696,7 +757,7 @@ export function createViewer(container, options = {}) {
     if (!plan) return -1;
     const n = Math.round(Number(k));
     state.layer = Number.isFinite(n) ? Math.min(Math.max(n, 0), plan.L - 1) : plan.L - 1;
-    apply();
+    if (!interacting()) apply();
     return state.layer;
   }
 
@@ -711,7 +772,7 @@ export function createViewer(container, options = {}) {
     state.colorMode = mode;
     if (!plan) return;
     const attr = colorAttribute(mode);
-    for (const grp of [plan.print, plan.travel]) {
+    for (const grp of [plan.print, plan.travel, plan.printCoarse].filter(Boolean)) {
       grp.base.geometry.setAttribute("color", attr);
       grp.overlay.geometry.setAttribute("color", attr);
     }
@@ -805,8 +866,10 @@ export function createViewer(container, options = {}) {
   // -- introspection ---------------------------------------------------------------------------
 
   function stats() {
-    const drawn = (grp) => (grp.base.visible ? grp.base.geometry.drawRange.count / 2 : 0);
-    const paths = plan ? drawn(plan.print) + drawn(plan.travel) : 0;
+    // counts at full detail (what the layer range covers), whether or not a coarse frame is up
+    const drawn = (grp, on = grp.base.visible) => (on ? grp.base.geometry.drawRange.count / 2 : 0);
+    const printOn = plan && (plan.print.base.visible || (plan.printCoarse && plan.printCoarse.base.visible));
+    const paths = plan ? drawn(plan.print, printOn) + drawn(plan.travel) : 0;
     const contours = plan ? drawn(plan.region) + drawn(plan.hollow) : 0;
     return {
       points: data ? data.counts.path_points : 0,
@@ -816,6 +879,9 @@ export function createViewer(container, options = {}) {
       layersShown: plan ? state.layer + 1 : 0,
       layers: layerCount(),
       lastFrameMs,
+      fullFrameMs,
+      coarse: !!(plan && state.coarse && plan.printCoarse),
+      coarseStride: plan && plan.printCoarse ? plan.printCoarse.stride : 1,
       frames,
     };
   }
@@ -838,6 +904,7 @@ export function createViewer(container, options = {}) {
   function dispose() {
     if (disposed) return;
     disposed = true;
+    clearTimeout(refineTimer);
     if (frameRequest) cancelAnimationFrame(frameRequest);
     resizeObserver.disconnect();
     dprQuery?.removeEventListener("change", onDprChange);
