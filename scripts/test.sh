@@ -15,7 +15,7 @@ if [ ${#missing[@]} -gt 0 ]; then
     || echo "could not install ${missing[*]}: the tests that need them skip (or fail under CI=true)" >&2
 fi
 set +e
-.venv/bin/python -m pytest -n 2 "$@"
+.venv/bin/python -m pytest -n 2 --dist loadgroup "$@"
 rc=$?
 set -e
 if [ "$rc" -eq 5 ]; then

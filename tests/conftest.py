@@ -42,3 +42,23 @@ def plan_cache(tmp_path_factory):
 def run_checker(mesh: Path, layers: Path, support: bool = True) -> subprocess.CompletedProcess:
     args = [sys.executable, str(CHECKER), str(mesh), str(layers)] + (["--support"] if support else [])
     return subprocess.run(args, capture_output=True, text=True, timeout=300)
+
+
+#: modules whose tests share an expensive module-scoped fixture (a running service, a plan):
+#: under ``pytest -n 2 --dist loadgroup`` each runs on one worker, so the fixture is built once
+#: (with plain ``--dist load`` every worker that gets one of its tests builds it again)
+WHOLE_MODULES = {"test_agent_motion", "test_agent_sim", "test_agent_verify", "test_fanout", "test_gcode",
+                 "test_machine_protocol", "test_plan_errors", "test_previews", "test_service_api",
+                 "test_viewer_data", "test_viewer_js", "test_web_ui", "test_webhooks"}
+#: modules that drive the fake UR controller on the fixed UR ports (an inter-process lock keeps
+#: them apart): one group, one worker, so no worker idles waiting for the other's lock
+FAKE_UR_MODULES = {"test_ur_driver", "test_agent_fake_ur"}
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        mod = item.module.__name__.rsplit(".", 1)[-1]
+        if mod in FAKE_UR_MODULES:
+            item.add_marker(pytest.mark.xdist_group("fake_ur"))
+        elif mod in WHOLE_MODULES:
+            item.add_marker(pytest.mark.xdist_group(mod))

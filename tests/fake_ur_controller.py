@@ -402,6 +402,7 @@ class FakeUR:
         self.version = version
         self.q = list(HOME_Q)
         self.tcp_offset = [0.0] * 6
+        self.stale_cmd: int | None = None
         self.tcp = fk_ur5(self.q)
         self.tcp_speed = [0.0] * 6
         self.qd = [0.0] * 6
@@ -572,6 +573,11 @@ class FakeUR:
         self.async_wr_count = self.async_op_id = 0   # the script's globals start afresh
         self._async_progress(-1)                      # reset_async_progress()
         self.out_int[self.reg_off + 0] = 1            # signal_ready()
+        # a command left in the register by the previous script instance (ur_rtde's stopScript,
+        # whose clear command travels on the RTDE socket while the new script arrives on 30003)
+        # is not for this one: a real controller compiles for long enough that the clear always
+        # lands first; here it is ignored until the register changes
+        self.stale_cmd = self._reg_i(0) or None
         self.log.write("state", what="script_started", preloaded=preloaded, path_waypoints=len(self.path))
 
     def _stop_program(self, why: str) -> None:
@@ -714,6 +720,10 @@ class FakeUR:
             if self.runtime_state != RUNTIME_PLAYING or self.blocked:
                 return
             cmd = self._reg_i(0)
+            if self.stale_cmd is not None:
+                if cmd == self.stale_cmd:
+                    return
+                self.stale_cmd = None
             if cmd in REALTIME_CMDS:
                 self._process(cmd)
                 self.out_int[self.reg_off] = 1

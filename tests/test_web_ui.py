@@ -205,6 +205,44 @@ def test_an_operator_sees_actions_and_the_machines(page, svc):
     row = page.locator('tr[data-machine="ur5-ui"]')
     expect(row).to_contain_text("cell-ui")
     expect(row.locator(".badge")).to_have_text("idle")
+    # the robot prints 3 layers and is interrupted: the machines page follows, and the operator
+    # resumes the job from its page
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['machine']}"}) as c:
+        tok = c.post("/v1/machines/ur5-ui/claim").json()["token"]
+        body = {"machine_id": "ur5-ui", "token": tok}
+        assert c.post(f"/v1/jobs/{job_id}/progress", json={**body, "layers_done": 3}).status_code == 200
+        c.post("/v1/machines/ur5-ui/heartbeat", json={"state": "printing", "job_id": job_id, "layer": 3})
+        expect(row.locator(".badge")).to_have_text("printing", timeout=10_000)
+        expect(row).to_contain_text(job_id)
+        r = c.post(f"/v1/jobs/{job_id}/finish", json={**body, "outcome": "interrupted", "layers_done": 3,
+                                                       "reason": "agent restarted"})
+        assert r.status_code == 200, r.text
+    page.goto(svc["url"] + f"/ui/#/jobs/{job_id}")
+    expect(page.locator(".job-head .badge")).to_have_text("interrupted")
+    expect(page.locator("#job-error")).to_contain_text("agent restarted")
+    page.locator("#resume").click()                                     # from the first layer not done
+    expect(page.locator(".job-head .badge")).to_have_text("released")
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['operator']}"}) as c:
+        assert c.get(f"/v1/jobs/{job_id}").json()["state"] == "released"
+
+
+def test_the_job_list_is_live(page, svc):
+    """A job submitted elsewhere appears in an open job list and its state follows, without a
+    reload (the page's one event stream)."""
+    import httpx
+    sign_in(page, svc, "submitter")
+    expect(page.locator("#jobs-body")).to_be_visible()
+    from service_util import FAST_PARAMS, tiny_column
+    mesh = tiny_column(svc["dir"] / "live.stl")
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['submitter']}"}) as c:
+        jid = c.post("/v1/jobs", files={"file": ("live.stl", mesh.read_bytes())},
+                     data={"params": FAST_PARAMS, "name": "live-one"}).json()["id"]
+    row = page.locator(f'tr[data-job="{jid}"]')
+    expect(row).to_contain_text("live-one", timeout=10_000)
+    expect(row.locator(".badge")).to_have_text("succeeded", timeout=120_000)
+    expect(row.locator("[role=progressbar]")).to_have_attribute("aria-valuenow", "100")
+    page.select_option("#filter-state", "failed")                       # a filter hides it
+    expect(page.locator(f'tr[data-job="{jid}"]')).to_have_count(0)
 
 
 def test_the_page_is_usable_on_a_tablet_with_the_keyboard(browser, svc):
