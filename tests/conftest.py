@@ -23,19 +23,43 @@ def shared_mesh(name: str) -> Path:
 
 
 @pytest.fixture(scope="session")
-def plan_cache(tmp_path_factory):
-    """Plan a mesh once per session: returns (mesh path, out dir)."""
+def plan_cache(tmp_path_factory, worker_id):
+    """Plan a mesh once per test run: returns the out dir.
+
+    The key is the mesh and the *resolved* parameters (``hollow_mode="paper"`` and the default
+    are one plan). Finished plans are shared between the xdist workers through marker files
+    next to their base temp dirs; a worker that needs a plan another one is making waits for it
+    (an ``flock`` per plan) instead of planning it again."""
+    import fcntl
+    import hashlib
+
     from planner.params import PlanParams
     from planner.pipeline import plan_file
     cache: dict = {}
+    shared = tmp_path_factory.getbasetemp()
+    shared = (shared.parent if worker_id != "master" else shared) / "plan_cache"
+    shared.mkdir(parents=True, exist_ok=True)
 
     def get(mesh: Path, **params):
-        key = (str(mesh), tuple(sorted(params.items())))
-        if key not in cache:
-            out = tmp_path_factory.mktemp(Path(mesh).stem)
-            plan_file(mesh, out, PlanParams(**params))
-            cache[key] = out
-        return cache[key]
+        resolved = PlanParams(**params).model_dump_json()
+        key = hashlib.sha256(f"{Path(mesh).resolve()}|{resolved}".encode()).hexdigest()[:20]
+        if key in cache:
+            return cache[key]
+        marker = shared / f"{key}.done"
+        with open(shared / f"{key}.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            try:
+                out = Path(marker.read_text()) if marker.exists() else None
+                if out is None or not (out / "report.json").exists():
+                    out = tmp_path_factory.mktemp(Path(mesh).stem)
+                    plan_file(mesh, out, PlanParams(**params))
+                    tmp = shared / f".{key}.{worker_id}"
+                    tmp.write_text(str(out))
+                    tmp.replace(marker)
+            finally:
+                fcntl.flock(lock, fcntl.LOCK_UN)
+        cache[key] = out
+        return out
     return get
 
 
