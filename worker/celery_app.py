@@ -34,8 +34,11 @@ def make_celery(settings: Settings) -> Celery:
         opts = {"data_folder_in": str(d / "queue"), "data_folder_out": str(d / "queue"),
                 "control_folder": str(d / "control"), "store_processed": False}
     else:
+        # health checks and keepalive: a connection that died while the consumer was not
+        # polling it (prefetch 1, a task running) fails its next command instead of hanging
         opts = {"visibility_timeout": settings.visibility_timeout, "socket_timeout": 10,
-                "socket_connect_timeout": 5, "retry_on_timeout": True}
+                "socket_connect_timeout": 5, "retry_on_timeout": True, "health_check_interval": 5,
+                "socket_keepalive": True}
     app.conf.update(
         task_acks_late=True,
         task_reject_on_worker_lost=True,
