@@ -19,10 +19,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
-from viewer_fixture import BIG, serve_static, viewer_bin  # noqa: E402
+from viewer_fixture import BIG, CHROMIUM_ARGS, serve_static, viewer_bin  # noqa: E402
 
 CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"]
 
 MEASURE = """async (url) => {
     const { module, viewer } = window.hp;

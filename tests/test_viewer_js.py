@@ -17,7 +17,6 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 STATIC = ROOT / "service" / "web" / "static"
 CHROMIUM = Path("/usr/bin/chromium")
-CHROMIUM_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"]
 BACKGROUND = (0xF4, 0xF5, 0xF7)
 
 
@@ -38,7 +37,7 @@ try:
 except ImportError:  # pragma: no cover
     Image = None
 
-from viewer_fixture import serve_static, viewer_bin  # noqa: E402
+from viewer_fixture import CHROMIUM_ARGS, serve_static, viewer_bin  # noqa: E402
 
 LAYERS = 50
 

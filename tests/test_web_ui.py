@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from service_util import ROOT, create_key, service_env, start_api
+from viewer_fixture import CHROMIUM_ARGS
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 try:
@@ -30,7 +31,6 @@ if CHROMIUM is None:  # pragma: no cover
 
 pytestmark = pytest.mark.slow
 EXAMPLE = ROOT / "planner" / "data" / "example_column.stl"
-LAUNCH_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"]
 
 
 @pytest.fixture(scope="module")
@@ -46,7 +46,7 @@ def svc(tmp_path_factory):
 @pytest.fixture(scope="module")
 def browser():
     with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, args=LAUNCH_ARGS)
+        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         yield b
         b.close()
 

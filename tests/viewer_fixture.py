@@ -27,6 +27,8 @@ import numpy as np
 MAGIC = b"HPVIEW01"
 SCHEMA = "hollowprint.viewer/1"
 PRINT, TRAVEL, RETRACT, ROTATE, APPROACH = range(5)
+#: headless Debian chromium with WebGL 2 on SwiftShader (no GPU here); --no-sandbox as root
+CHROMIUM_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"]
 BIG = {"layers": 400, "loops": 20, "points_per_loop": 124}  # 400 * (2 + 20 * 125) = 1,000,800 points
 
 

@@ -36,6 +36,11 @@ def params_schema(caller: Caller) -> dict[str, Any]:
     return {"schema": PlanParams.model_json_schema(), "spec_fields": list(SPEC_FIELDS)}
 
 
+def _aware(t: datetime) -> datetime:
+    """SQLite gives naive datetimes back (stored in UTC); PostgreSQL aware ones."""
+    return t if t.tzinfo else t.replace(tzinfo=UTC)
+
+
 @router.get("/v1/events", responses={200: {"content": {"text/event-stream": {}},
                                            "description": "Server-Sent Events: `job` (the job as in the list) on "
                                                           "every change of a job the caller sees"}, **E},
@@ -47,7 +52,7 @@ async def job_feed(ctx: Ctx, caller: Caller, request: Request,
 
     def changes(since: datetime) -> list[tuple[str, int, datetime, str]]:
         with session_scope(ctx.db, write=False) as s:
-            return [(j.id, j.version, j.updated_at, JobPublic.of(j).model_dump_json())
+            return [(j.id, j.version, _aware(j.updated_at), JobPublic.of(j).model_dump_json())
                     for j in crud.changed_since(s, caller, since)]
 
     since = datetime.now(UTC) - timedelta(seconds=1)
@@ -67,9 +72,8 @@ async def job_feed(ctx: Ctx, caller: Caller, request: Request,
                     yield f"id: {jid}:{version}\nevent: job\ndata: {body}\n\n"
                     last_beat = loop.time()
             if rows:
-                newest = rows[-1][2]
-                since = max(since, newest if newest.tzinfo else newest.replace(tzinfo=UTC))
-                seen = {jid: v for jid, v, u, _ in rows if (u if u.tzinfo else u.replace(tzinfo=UTC)) >= since}
+                since = max(since, rows[-1][2])
+                seen = {jid: v for jid, v, u, _ in rows if u >= since}
             if loop.time() > t_end or await request.is_disconnected():
                 return
             if loop.time() - last_beat > 15:
