@@ -198,9 +198,14 @@ def test_a_fault_mid_print_aborts_with_its_reason_and_nothing_moves_after(svc, f
             time.sleep(3.0)
         log = fake.events()
         i_fault = next(i for i, e in enumerate(log) if e["event"] == "state" and e["what"] == state_event)
-        if fault == "stream_stall":      # a stall is only seen after stall_timeout: count from the
-            i_fault = next(i for i, e in enumerate(log) if i > i_fault and e["event"] == "state"   # driver's
-                           and e["what"] == "script_stopped" and e.get("reason") == "dashboard stop")  # stop
+        if fault == "stream_stall":
+            # a stall is only seen after stall_timeout: count from the program's stop, whichever
+            # came first - the driver's dashboard stop, or the controller's own stop when ur_rtde
+            # dropped the stalled connections (then the dashboard stop finds nothing to stop)
+            stops = [i for i, e in enumerate(log) if i > i_fault and e["event"] == "state"
+                     and e["what"] == "script_stopped"]
+            assert stops, (log[i_fault:][:20], a.tail())
+            i_fault = stops[0]
         after = [e for e in log[i_fault + 1:] if e["event"] == "command" and e["cmd"] in MOTION_CMDS]
         assert not after, after[:3]
         # the extruder was switched off (by the agent, or by the driver as it gave the session up)
