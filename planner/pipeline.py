@@ -53,7 +53,32 @@ class PlanResult:
 
 
 def _peak_mb() -> float:
+    """The process's peak resident set size so far, MiB (never reset)."""
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def _reset_stage_peak() -> bool:
+    """Reset the kernel's resident-set high-water mark (VmHWM) so that a stage's own peak can
+    be read at its end. Linux only (``/proc/self/clear_refs`` value 5 touches nothing but the
+    counter); False where that is not possible."""
+    try:
+        with open("/proc/self/clear_refs", "w") as f:
+            f.write("5")
+        return True
+    except OSError:
+        return False
+
+
+def _stage_peak_mb() -> float | None:
+    """VmHWM in MiB: the peak resident set since the last :func:`_reset_stage_peak`."""
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024.0
+    except (OSError, ValueError, IndexError):
+        pass
+    return None
 
 
 def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | None = None,
@@ -83,13 +108,19 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
     timings: dict[str, dict] = {}
     files: dict[str, Path] = {}
 
+    stage_peaks = {"on": False}
+
     def stage(name):
+        stage_peaks["on"] = _reset_stage_peak()
         t = time.perf_counter()
         say(name, 0.0, "started")
         return t
 
     def done(name, t0, msg="done"):
         timings[name] = {"seconds": round(time.perf_counter() - t0, 4), "peak_rss_mb": round(_peak_mb(), 1)}
+        own = _stage_peak_mb() if stage_peaks["on"] else None
+        if own is not None:
+            timings[name]["stage_peak_rss_mb"] = round(own, 1)
         say(name, 1.0, msg)
 
     try:

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
-from shapely.geometry import Polygon
+from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
 
@@ -87,7 +87,7 @@ def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
     # when Booleans have left the material with many near-collinear vertices
     material = material.simplify(MATERIAL_SIMPLIFY * w1)
     d = 0.5 * w1
-    bands = []
+    levels = []                            # T_l: the loops' polygons at offset level l
     while True:
         off = material.buffer(-d, quad_segs=QUAD_SEGS)
         if off.is_empty or off.area <= 0:
@@ -101,19 +101,38 @@ def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
             rings = _rings(p)
             loops.extend(rings)
             widths.extend([w1] * len(rings))
-            bands.append(p.boundary.buffer(0.5 * w1, quad_segs=QUAD_SEGS))
+        levels.append(thick[0] if len(thick) == 1 else MultiPolygon(thick))
         d += w1
     min_area = GAP_MIN_AREA * w1 * w1
-    covered = shapely.union_all(bands) if bands else Polygon()
-    left = material.difference(covered) if bands else material
     gaps = 0
-    for p in shapely.get_parts(left):
+    for p in _uncovered(material, levels, w1):
         if isinstance(p, Polygon) and p.area >= min_area:
             for path, wid in centre_paths(p, w1):
                 loops.append(path)
                 widths.append(wid)
                 gaps += 1
     return LayerLoops(loops, widths, gaps)
+
+
+def _uncovered(material: BaseGeometry, levels: list[BaseGeometry], w1: float) -> list[Polygon]:
+    """The parts of ``material`` that no loop's bead covers, a bead covering w1/2 (mm) either side
+    of its ring; ``levels`` are the loops' polygons T_0, T_1, ... of :func:`offset_loops`.
+
+    Level l's beads cover D_l − E_l, with D_l = T_l ⊕ w1/2 and E_l = T_l ⊖ w1/2. Both sequences
+    are nested (T_{l+1} lies in T_l ⊖ (w1 − t), t the opening radius < w1/2), so the uncovered
+    set is the disjoint union of material − D_0 and E_l − D_{l+1} (E_L for the last level): a few
+    differences of two polygons each instead of a union of every loop's band, which cost 54 ms a
+    layer on the s-column (bench/RESULTS.md, issue #7). The pieces lie at least w1/2 − t apart,
+    so each is handled on its own.
+    """
+    if not levels:
+        return [p for p in shapely.get_parts(material) if isinstance(p, Polygon)]
+    grown = [T.buffer(0.5 * w1, quad_segs=QUAD_SEGS) for T in levels]
+    pieces = [material.difference(grown[0])]
+    for i, T in enumerate(levels):
+        inner = T.buffer(-0.5 * w1, quad_segs=QUAD_SEGS)
+        pieces.append(inner.difference(grown[i + 1]) if i + 1 < len(levels) else inner)
+    return [p for g in pieces for p in shapely.get_parts(g) if isinstance(p, Polygon)]
 
 
 def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray]]:

@@ -92,7 +92,8 @@ def cmd_inspect(args) -> int:
     for w in report.get("warnings", []):
         print(f"  warning   {w}")
     for name, t in report.get("timings", {}).items():
-        print(f"  time      {name:9s} {t['seconds']:.2f} s  (peak {t['peak_rss_mb']:.0f} MB)")
+        own = f"stage peak {t['stage_peak_rss_mb']:.0f} MB, " if "stage_peak_rss_mb" in t else ""
+        print(f"  time      {name:9s} {t['seconds']:.2f} s  ({own}process peak {t['peak_rss_mb']:.0f} MB)")
     for name, f in report.get("files", {}).items():
         print(f"  file      {name:17s} {f}")
     return 0
