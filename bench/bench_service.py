@@ -6,7 +6,10 @@ the workers plan.
 Runs the real processes (``hollowprint serve --no-worker`` + N ``hollowprint worker``) on
 the machine's PostgreSQL and Redis (``--db sqlite`` for the embedded database). The load
 generator is ``wrk`` (Debian package) on loopback with an operator key (authentication on).
-Prints a Markdown summary and writes ``bench/out/service.json``.
+Memory: the summed proportional set size (PSS, so pages a worker shares with its forked
+child count once) of the API's and each worker's process tree, sampled every 0.25 s: after
+start, after a warm-up job, and the peak during the small jobs and during the big one.
+Prints a JSON summary and writes ``bench/out/service-*.json``.
 """
 from __future__ import annotations
 
@@ -18,6 +21,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -41,6 +45,55 @@ def wrk(url: str, key: str, seconds: int, connections: int) -> dict:
     errs = re.search(r"Socket errors: (.*)", out)
     res["socket_errors"] = errs.group(1) if errs else ""
     return res
+
+
+def _session_pids(sid: int) -> list[int]:
+    pids = []
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                fields = (d / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[3]) == sid:             # field 6 of stat: the session id
+                pids.append(int(d.name))
+    return pids
+
+
+def _pss_mb(pid: int) -> float:
+    """Proportional set size (MiB): pages shared by a worker's forked children count once in total."""
+    try:
+        for line in Path(f"/proc/{pid}/smaps_rollup").read_text().splitlines():
+            if line.startswith("Pss:"):
+                return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return 0.0
+
+
+class MemSampler(threading.Thread):
+    """Samples the summed PSS of each named process tree (a Proc is its own session) every 0.25 s."""
+
+    def __init__(self, procs: dict[str, su.Proc]) -> None:
+        super().__init__(daemon=True)
+        self.procs = procs
+        self.now = dict.fromkeys(procs, 0.0)
+        self.peak = dict.fromkeys(procs, 0.0)
+        self.stop_ev = threading.Event()
+
+    def sample(self) -> dict[str, float]:
+        for name, p in self.procs.items():
+            v = sum(_pss_mb(pid) for pid in _session_pids(p.p.pid))
+            self.now[name] = v
+            self.peak[name] = max(self.peak[name], v)
+        return dict(self.now)
+
+    def reset_peak(self) -> None:
+        self.peak = dict(self.now)
+
+    def run(self) -> None:
+        while not self.stop_ev.wait(0.25):
+            self.sample()
 
 
 def submit(c: httpx.Client, mesh: Path, seed: int) -> str:
@@ -87,13 +140,20 @@ def run(args) -> dict:
         key = su.create_key(env, "operator", "bench")
         small = su.tiny_column(tmp / "small.stl")
         big = su.tiny_column(tmp / "big.stl", height=30.0, radius=6.0)
+        mem = MemSampler({"api": api, **{f"worker{i}": w for i, w in enumerate(workers)}})
+        mem.start()
         with httpx.Client(base_url=url, headers={"Authorization": f"Bearer {key}"}, timeout=60) as c:
+            time.sleep(3.0)                        # the workers have started
+            result["memory_started_mb"] = {k: round(v, 1) for k, v in mem.sample().items()}
             # warm-up: one job (imports, first plan) not counted
             wait_all(c, [submit(c, small, 999)], 300)
+            result["memory_after_warmup_mb"] = {k: round(v, 1) for k, v in mem.sample().items()}
+            mem.reset_peak()
             t0 = time.monotonic()
             ids = [submit(c, small, i) for i in range(args.jobs)]
             done = wait_all(c, ids, 900)
             wall = time.monotonic() - t0
+            result["memory_peak_small_jobs_mb"] = {k: round(v, 1) for k, v in mem.peak.items()}
             ok = sum(1 for j in done.values() if j["state"] == "succeeded")
             result["throughput"] = {"jobs": args.jobs, "succeeded": ok, "wall_s": round(wall, 2),
                                     "jobs_per_min": round(60 * ok / wall, 2),
@@ -115,6 +175,7 @@ def run(args) -> dict:
             # one big job (the bundled example column, 204 layers): its toolpath loops fan out
             with httpx.Client(base_url=url, headers={"Authorization": f"Bearer {key}"}, timeout=60) as c:
                 ex = ROOT / "planner" / "data" / "example_column.stl"
+                mem.reset_peak()
                 t0 = time.monotonic()
                 r = c.post("/v1/jobs", files={"file": (ex.name, ex.read_bytes())})
                 r.raise_for_status()
@@ -122,13 +183,16 @@ def run(args) -> dict:
                 result["big_job"] = {"mesh": "example_column.stl (12,480 faces)", "state": job["state"],
                                      "layers": (job.get("summary") or {}).get("layers"),
                                      "wall_s": round(time.monotonic() - t0, 2),
-                                     "stage_seconds": {k: v.get("seconds") for k, v in job["stages"].items()}}
+                                     "stage_seconds": {k: v.get("seconds") for k, v in job["stages"].items()},
+                                     "memory_peak_mb": {k: round(v, 1) for k, v in mem.peak.items()}}
         if args.idle:
             for w in workers:
                 w.stop()
             workers = []
             result["status_idle"] = wrk(f"{url}/v1/jobs/{probe}/status", key, args.seconds, args.connections)
     finally:
+        if "mem" in locals():
+            mem.stop_ev.set()
         for w in workers:
             w.stop()
         api.stop()

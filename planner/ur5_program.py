@@ -42,6 +42,9 @@ IK_CHUNK = 20_000
 COLLISION_TOL = 1e-3
 #: the nozzle may come this close (mm) to the plate
 PLATE_TOL = 1e-6
+#: entries of the (samples × layers) height table computed at once by :func:`collision_check`
+#: (4M float64 = 32 MB; 256 layers at a time of 200k samples took 400 MB)
+COLLISION_BLOCK = 4_000_000
 
 
 class PreflightFailed(PlanError):
@@ -141,16 +144,20 @@ def collision_check(tp: Toolpath, layers: list[Layer], part: Part, nozzle: Nozzl
     N = np.array([L.normal for L in layers])
     # first layer whose plane has the sample on or below it (printed from that layer on)
     first = np.full(len(S), len(layers), dtype=np.int64)
-    for a in range(0, len(layers), 256):
-        d = np.einsum("ij,kj->ik", S, N[a:a + 256]) - np.einsum("kj,kj->k", O[a:a + 256], N[a:a + 256])[None]
+    block = max(1, min(256, COLLISION_BLOCK // max(len(S), 1)))   # (samples, block) temporaries stay small
+    for a in range(0, len(layers), block):
+        d = np.einsum("ij,kj->ik", S, N[a:a + block]) - np.einsum("kj,kj->k", O[a:a + block], N[a:a + block])[None]
         below = d <= COLLISION_TOL
         hit = below.any(axis=1)
         sel = hit & (first == len(layers))
         first[sel] = a + np.argmax(below[sel], axis=1)
     order = np.argsort(first, kind="stable")
     counts = np.searchsorted(first[order], np.arange(len(layers) + 1))
+    # the print waypoints of each layer, grouped once (not one pass over all of them per layer)
+    by_layer = pr[np.argsort(tp.layer[pr], kind="stable")]
+    bounds = np.searchsorted(tp.layer[by_layer], np.arange(len(layers) + 1))
     for i, L in enumerate(layers):
-        w = pr[tp.layer[pr] == i]
+        w = by_layer[bounds[i]:bounds[i + 1]]
         if len(w) == 0:
             continue
         printed = S[order[:counts[i + 1]]]
