@@ -147,17 +147,34 @@ class Agent:
         try:
             self.client.heartbeat("printing", jid, claim.resume_from)
             out = ex.run(jid, token, prog, q, claim.resume_from, lift)
+            if out.reason == "lease_lost":
+                return out                            # not ours any more: nothing to report
+            self._report_end(jid, token, out)         # the lease keeper keeps the claim alive meanwhile
         finally:
             keeper.done.set()
-        if out.reason == "lease_lost":
-            return out                                # not ours any more: nothing to report
-        try:
-            self.client.finish(jid, token, out.status, layers_done=out.layers_done,
-                               reason=out.reason, detail=out.detail)
-        except LeaseLost:
-            log.error("job %s: the lease was lost before the end could be reported", jid)
         self.client.heartbeat("idle" if out.status == "done" else "fault")
         return out
+
+    def _report_end(self, jid: str, token: str, out: Outcome) -> None:
+        """Report how the run ended, waiting for an unreachable service (the robot has stopped and
+        the journal holds the truth). Giving up would leave a printed job ``printing`` until its
+        lease lapsed and then ``interrupted`` at a stale layer, which the journal refuses to print
+        again: the job could never become ``done``."""
+        delay = 0.5
+        while True:
+            try:
+                self.client.finish(jid, token, out.status, layers_done=out.layers_done,
+                                   reason=out.reason, detail=out.detail)
+                return
+            except LeaseLost:
+                log.error("job %s: the lease was lost before the end could be reported", jid)
+                return
+            except ServiceUnavailable as exc:
+                if self.stop.is_set():
+                    raise
+                log.warning("job %s: the end (%s) could not be reported (%s); retrying", jid, out.status, exc)
+                self.stop.wait(delay)
+                delay = min(2 * delay, 5.0)
 
     def _progress(self, claim: ClaimedJob, layers_done: int, detail: dict) -> str | None:
         try:
