@@ -8,7 +8,8 @@ usage: python bench/bench_scaling.py [--faces 10000,100000,1000000]
 
 Face sweep: each shared column is brought to each face count (trimesh's 4-way subdivision up
 to at least the target, then quadric decimation with fast-simplification down to it, checked
-watertight) and planned with the default parameters. Layer sweep: one mesh at its own
+watertight) and planned with the default parameters; ``--only-subdivide`` keeps the exact
+surface (4^k times the faces, the nearest to each target). Layer sweep: one mesh at its own
 resolution, planned with k_max scaled so that the plan has about the requested number of
 layers (k_min = k_max / 9, the default ratio). Every plan runs in a fresh ``hollowprint plan``
 process; the per-stage wall time and the stage's own peak RSS come from report.json.
@@ -39,15 +40,23 @@ STAGES = ("intake", "skeleton", "sequence", "verify", "hollow", "toolpath", "pro
 # a child process: the parent stays small (Linux keeps a process's peak RSS across exec)
 RESIZE = r"""
 import sys, trimesh
-src, target, dst = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+src, target, dst, only_subdivide = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4] == "1"
 m = trimesh.load(src, force="mesh")
-while len(m.faces) < target:
+closed, euler = m.is_watertight, m.euler_number
+while (len(m.faces) * 4 <= 1.5 * target) if only_subdivide else (len(m.faces) < target):
     m = m.subdivide()
-if len(m.faces) > 1.02 * target:
-    d = m.simplify_quadric_decimation(face_count=target)
-    d.merge_vertices()
-    if d.is_watertight and d.is_winding_consistent and d.euler_number == m.euler_number:
-        m = d
+    m.merge_vertices()
+if len(m.faces) > 1.02 * target and not only_subdivide:
+    # through binary STL first (float32, as the planner will read it): decimating the float64
+    # subdivision directly opened the surface of the straight cylinder
+    m = trimesh.load(trimesh.util.wrap_as_stream(m.export(file_type="stl")), file_type="stl")
+    import fast_simplification
+    for agg in (7, 3, 1):                  # less aggressive collapses when one opens the surface
+        v, f = fast_simplification.simplify(m.vertices, m.faces, target_count=target, agg=agg)
+        d = trimesh.Trimesh(v, f)
+        if d.is_watertight == closed and d.is_winding_consistent and d.euler_number == euler:
+            m = d
+            break
     else:
         print(f"decimation to {target} broke the surface; kept {len(m.faces)} faces", file=sys.stderr)
 m.export(dst)
@@ -72,11 +81,12 @@ print(json.dumps({"load": t_load, "slice": t_slice, "layers": len(s.layers),
 """
 
 
-def resized(src: Path, faces: int, out: Path) -> tuple[Path, int]:
-    dst = out / f"{src.stem}_{faces}.stl"
+def resized(src: Path, faces: int, out: Path, only_subdivide: bool = False) -> tuple[Path, int]:
+    dst = out / f"{src.stem}_{faces}{'_sub' if only_subdivide else ''}.stl"
     meta = dst.with_suffix(".faces")
     if not dst.exists() or not meta.exists():
-        r = subprocess.run([sys.executable, "-c", RESIZE, str(src), str(faces), str(dst)], capture_output=True,
+        r = subprocess.run([sys.executable, "-c", RESIZE, str(src), str(faces), str(dst), str(int(only_subdivide))],
+                           capture_output=True,
                            text=True, check=True)
         if r.stderr.strip():
             print(r.stderr.strip(), file=sys.stderr)
@@ -161,13 +171,16 @@ def face_sweep(a, out: Path, compas_py: str | None) -> list[dict]:
     for name in a.meshes.split(","):
         src = SHARED / "meshes" / f"{name}.stl"
         for target in [int(s) for s in a.faces.split(",")]:
-            mesh, faces = resized(src, target, out)
-            d = out / "faces" / f"{name}_{target}"
+            mesh, faces = resized(src, target, out, a.only_subdivide)
+            d = out / "faces" / mesh.stem
             d.mkdir(parents=True, exist_ok=True)
+            params = {"max_faces": 3_000_000} if faces > 2_000_000 else {}
             row = {"sweep": "faces", "mesh": name, "target": target, "faces": faces,
-                   "plan": run_plan(mesh, d, {}), "prusa": run_prusa(mesh, d, 0.2),
-                   "compas": (run_compas(compas_py, mesh, 0.2, a.compas_timeout) if faces <= a.compas_max_faces
-                              else {"error": f"not run above {a.compas_max_faces} faces"})}
+                   "mode": "subdivided" if a.only_subdivide or faces != target else "decimated",
+                   "plan": run_plan(mesh, d, params), "prusa": run_prusa(mesh, d, 0.2),
+                   "compas": (run_compas(compas_py, mesh, 0.2, a.compas_timeout)
+                              if faces <= a.compas_max_faces and name in a.compas_meshes.split(",")
+                              else {"error": "not run (--compas-max-faces, --compas-meshes)"})}
             rows.append(row)
             print(json.dumps(row), flush=True)
     return rows
@@ -190,8 +203,9 @@ def layer_sweep(a, out: Path, compas_py: str | None) -> list[dict]:
             h = max(0.05, height / got)
             row = {"sweep": "layers", "mesh": name, "target": n, "params": params, "plan": plan,
                    "prusa": run_prusa(mesh, d, h),
-                   "compas": (run_compas(compas_py, mesh, h, a.compas_timeout) if n <= a.compas_max_layers
-                              else {"error": f"not run above {a.compas_max_layers} layers"})}
+                   "compas": (run_compas(compas_py, mesh, h, a.compas_timeout)
+                              if n <= a.compas_max_layers and name in a.compas_meshes.split(",")
+                              else {"error": "not run (--compas-max-layers, --compas-meshes)"})}
             rows.append(row)
             print(json.dumps(row), flush=True)
     return rows
@@ -218,7 +232,7 @@ def table(rows: list[dict], key: str) -> list[str]:
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in rows:
         p, pr, cs = r["plan"], r["prusa"], r["compas"]
-        x = r["faces"] if key == "faces" else f"{r['target']} (k_max {r['params']['layer_thickness_max']:g})"
+        x = f"{r['faces']} ({r.get('mode', '')})" if key == "faces" else f"{r['target']} (k_max {r['params']['layer_thickness_max']:g})"
         if "error" in p:
             lines.append(f"| {r['mesh']} | {x} | failed: {p['error'][:90]} |" + " |" * (len(STAGES) + 4))
             continue
@@ -295,10 +309,14 @@ def main() -> int:
                     help="the python of a virtualenv with compas_slicer (see bench/RESULTS.md)")
     ap.add_argument("--compas-timeout", type=float, default=600.0)
     # compas_slicer slices in pure Python (about 1 s a layer on a 10k-face column here)
-    ap.add_argument("--compas-max-faces", type=int, default=40000)
-    ap.add_argument("--compas-max-layers", type=int, default=250)
+    ap.add_argument("--compas-max-faces", type=int, default=10000)
+    ap.add_argument("--compas-max-layers", type=int, default=0)
+    ap.add_argument("--compas-meshes", default="straight_cylinder,bent_column")
     ap.add_argument("--out", default=str(ROOT / "bench" / "out" / "scaling"))
     ap.add_argument("--skip-faces", action="store_true")
+    ap.add_argument("--only-subdivide", action="store_true",
+                    help="face counts by 4-way subdivision only (the exact surface: 4^k times the faces, the "
+                         "nearest to each target), no decimation")
     ap.add_argument("--skip-layers", action="store_true")
     a = ap.parse_args()
     out = Path(a.out)

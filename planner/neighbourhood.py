@@ -27,12 +27,22 @@ def edge_graph(part: Part) -> csr_matrix:
     return g
 
 
+#: mm: how far above z = 0 a downward facet may lie and still rest on the plate
+PLATE_FACE_TOL = 1e-3
+
+
 def plate_faces(part: Part) -> np.ndarray:
-    """(m,) bool: faces lying on the plate (z ≈ 0, facing down): supported by the plate."""
+    """(m,) bool: faces lying on the plate (z ≈ 0, facing down): supported by the plate.
+
+    On the plate means every corner within :data:`PLATE_FACE_TOL` (1 µm) of z = 0, or 1e-6 of the
+    part's size if that is larger: a decimated or float32 STL base is flat only to about a
+    micrometre, and a base facet lifted by 0.1 µm is no overhang (it was refused as one, 89.9°
+    below the first layer). ``tools/check_plan.py`` takes |centroid z| < 1e-3 mm."""
     m = part.meta.get("_plate_faces")
     if m is None:
         scale = float(np.ptp(part.vertices, axis=0).max())
-        m = (part.triangles[:, :, 2].max(axis=1) <= 1e-6 * scale + 1e-9) & (part.face_normals[:, 2] < -0.99)
+        tol = max(PLATE_FACE_TOL, 1e-6 * scale)
+        m = (part.triangles[:, :, 2].max(axis=1) <= tol) & (part.face_normals[:, 2] < -0.99)
         part.meta["_plate_faces"] = m
     return m
 
