@@ -232,7 +232,8 @@ def table(rows: list[dict], key: str) -> list[str]:
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in rows:
         p, pr, cs = r["plan"], r["prusa"], r["compas"]
-        x = f"{r['faces']} ({r.get('mode', '')})" if key == "faces" else f"{r['target']} (k_max {r['params']['layer_thickness_max']:g})"
+        x = (f"{r['faces']} ({r.get('mode', '')})" if key == "faces"
+             else f"{r['target']} (k_max {r['params']['layer_thickness_max']:g})")
         if "error" in p:
             lines.append(f"| {r['mesh']} | {x} | failed: {p['error'][:90]} |" + " |" * (len(STAGES) + 4))
             continue
