@@ -134,7 +134,8 @@ def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") 
         if not rims:
             repairs.append({"repair": "inverted_normals", "message": "face normals pointed inwards: flipped"})
     scale = float(np.max(np.ptp(verts, axis=0)))
-    if not np.isfinite(vol) or vol <= 1e-9 * max(scale, 1e-12) ** 3 or scale <= 0:
+    # vol <= 1e-9 * scale**3, as cube roots: a Python float's ** raises OverflowError beyond ~1e308
+    if not np.isfinite(vol) or np.cbrt(vol) <= 1e-3 * max(scale, 1e-12) or scale <= 0:
         raise errors.ZeroVolumeMesh(f"the mesh encloses no volume ({vol:.3g} mm³): it is flat or degenerate",
                                     volume=float(vol))
 

@@ -53,6 +53,8 @@ _3MF_METHODS = {zipfile.ZIP_STORED: "stored", zipfile.ZIP_DEFLATED: "deflate"}
 _READ_CHUNK = 1 * MiB
 _ROOT_MODEL = "3d/3dmodel.model"        # what trimesh's loader looks for (case-insensitive)
 _DRIVE = re.compile(r"^[A-Za-z]:")
+_XML_DECL = re.compile(rb"\s*<\?xml\s")
+_XML_ENCODING = re.compile(rb"""\bencoding\s*=\s*["']([^"']*)["']""")
 
 # trimesh logs parser chatter at WARNING; our own report says what matters.
 logging.getLogger("trimesh").setLevel(logging.ERROR)
@@ -106,11 +108,15 @@ def read_mesh_bytes(data: bytes, name: str) -> RawMesh:
     except Exception as exc:  # parsers raise anything from ValueError to struct.error
         raise UnreadableMesh(f"cannot parse the file as {fmt.upper()}: {type(exc).__name__}: {exc}"[:400],
                              filename=Path(name).name, format=fmt) from None
-    vertices = np.asarray(getattr(loaded, "vertices", np.zeros((0, 3))), dtype=np.float64).reshape(-1, 3)
-    faces = np.asarray(getattr(loaded, "faces", np.zeros((0, 3))), dtype=np.int64)
-    if faces.size == 0 or vertices.size == 0:
-        raise EmptyMesh(f"the {fmt.upper()} file holds no triangles", filename=Path(name).name, format=fmt)
-    faces = faces.reshape(-1, 3)
+    try:    # a parser may hand back ragged arrays (an OBJ line "v 1 2" has two coordinates)
+        vertices = np.asarray(getattr(loaded, "vertices", np.zeros((0, 3))), dtype=np.float64).reshape(-1, 3)
+        faces = np.asarray(getattr(loaded, "faces", np.zeros((0, 3))), dtype=np.int64)
+        if faces.size == 0 or vertices.size == 0:
+            raise EmptyMesh(f"the {fmt.upper()} file holds no triangles", filename=Path(name).name, format=fmt)
+        faces = faces.reshape(-1, 3)
+    except (ValueError, TypeError) as exc:
+        raise UnreadableMesh(f"cannot parse the file as {fmt.upper()}: malformed vertices or faces ({exc})"[:400],
+                             filename=Path(name).name, format=fmt) from None
     if faces.min() < 0 or faces.max() >= len(vertices):
         raise UnreadableMesh("the file's faces refer to vertices that do not exist", format=fmt)
     return RawMesh(vertices=vertices, faces=faces, file_format=fmt)
@@ -264,7 +270,15 @@ def _read_member(zf: zipfile.ZipFile, info: zipfile.ZipInfo, budget: int, filena
 
 
 def _check_xml(buf: bytes, member: str, filename: str) -> None:
-    if buf[:2] in (b"\xff\xfe", b"\xfe\xff") or b"\x00" in buf[:4]:
+    # the byte search for a DTD below only holds for UTF-8: an XML declaration naming another
+    # encoding (UTF-7 writes "<!" as "+ADwAIQ-") is refused as well
+    encoding = b"utf-8"
+    decl = _XML_DECL.match(buf, 3 if buf.startswith(b"\xef\xbb\xbf") else 0)
+    if decl:
+        end = buf.find(b"?>", decl.end())
+        named = _XML_ENCODING.search(buf[decl.start():end if end >= 0 else decl.end()])
+        encoding = named.group(1).lower() if named else encoding
+    if buf[:2] in (b"\xff\xfe", b"\xfe\xff") or b"\x00" in buf[:4] or encoding not in (b"utf-8", b"utf8"):
         raise ArchiveRejected(f"the 3MF archive is refused: model part {member[:80]!r} is not UTF-8 XML",
                               filename=filename, format="3mf", member=member[:80])
     if b"<!DOCTYPE" in buf or b"<!ENTITY" in buf:

@@ -19,7 +19,8 @@ UNIT_SCALE = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "inch": 25.4}
 
 
 class PlanParams(BaseModel):
-    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+    # allow_inf_nan=False: numbers are finite (the API stores them as JSON, where NaN/inf become null)
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, allow_inf_nan=False)
 
     # --- process (spec §3a) ---
     nozzle_diameter: float = Field(0.4, gt=0, le=5, description="R0, mm; bead width w1 = R0")
@@ -47,7 +48,7 @@ class PlanParams(BaseModel):
 
     # --- skeleton (§4.1) ---
     skeleton_samples: int = Field(2000, ge=200, le=20000, description="surface samples for the contraction")
-    seed: int = Field(0, description="random seed (sampling); the plan is deterministic for a seed")
+    seed: int = Field(0, ge=0, description="random seed (sampling); the plan is deterministic for a seed")
 
     # --- sequence optimiser (§4.2) ---
     max_step_tilt: float = Field(3.0, gt=0, le=15, description="trust region: largest change of direction per layer, degrees")

@@ -150,6 +150,8 @@ class Health(BaseModel):
 
 
 _ID = r"^[A-Za-z0-9_.\-]+$"
+#: layer numbers are stored in INTEGER columns (PostgreSQL: 32-bit); larger ones would be a 500
+MAX_LAYER = 2 ** 31 - 1
 
 
 class MachineRegister(BaseModel):
@@ -179,7 +181,7 @@ class MachineHeartbeat(BaseModel):
     model_config = ConfigDict(extra="forbid")
     state: str = Field(pattern=r"^(idle|printing|paused|fault|offline)$")
     job_id: str | None = Field(None, max_length=32)
-    layer: int | None = Field(None, ge=0)
+    layer: int | None = Field(None, ge=0, le=MAX_LAYER)
     info: dict[str, Any] = Field(default_factory=dict)
 
 
@@ -202,14 +204,14 @@ class LeaseState(BaseModel):
 
 
 class PrintProgress(LeaseRequest):
-    layers_done: int = Field(ge=0, description="layers 0..n-1 executed")
+    layers_done: int = Field(ge=0, le=MAX_LAYER, description="layers 0..n-1 executed")
     detail: dict[str, Any] | None = None
 
 
 class PrintFinish(LeaseRequest):
     outcome: str = Field(pattern=r"^(done|aborted|interrupted)$")
     reason: str | None = Field(None, max_length=2000)
-    layers_done: int | None = Field(None, ge=0)
+    layers_done: int | None = Field(None, ge=0, le=MAX_LAYER)
     detail: dict[str, Any] | None = Field(None, description="where it stopped: layer, segment, robot state")
 
 
@@ -220,6 +222,6 @@ class PrintCommand(BaseModel):
 
 class ResumeRequest(BaseModel):
     model_config = ConfigDict(extra="forbid")
-    from_layer: int | None = Field(None, ge=0, description="default: the first layer not reported done")
+    from_layer: int | None = Field(None, ge=0, le=MAX_LAYER, description="default: the first layer not reported done")
     machine: str | None = Field(None, min_length=1, max_length=64, pattern=_ID)
     pool: str | None = Field(None, min_length=1, max_length=64, pattern=_ID)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import re
 import unicodedata
 from collections.abc import Awaitable, Callable, MutableMapping
@@ -213,8 +214,19 @@ def _details(details: dict[str, Any], display: str, fmt: str) -> dict[str, Any]:
     for key, value in (details or {}).items():
         if key in _RESERVED or key in out:
             continue
-        out[key] = value if isinstance(value, (str, int, float, bool, type(None), list, dict)) else str(value)
+        out[key] = _finite(value) if isinstance(value, (str, int, float, bool, type(None), list, dict)) else str(value)
     return out
+
+
+def _finite(value: Any) -> Any:
+    """NaN/inf as null: the error body is strict JSON (a mesh at ~1e300 has a NaN volume)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, (list, tuple)):
+        return [_finite(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    return value
 
 
 # --- the params field -----------------------------------------------------------------

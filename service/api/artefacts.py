@@ -42,9 +42,14 @@ def _etag_match(header: str | None, etag: str) -> bool:
     return "*" in tags or etag in tags
 
 
+#: the media types artefacts are served with (the values of worker.runner.CONTENT_TYPES)
+MEDIA_TYPES = ("application/octet-stream", "application/json", "text/x-gcode", "image/png", "model/stl", "model/obj",
+               "model/3mf")
+
+
 @router.get("/{job_id}/artefacts/{name}", responses={
-    200: {"content": {"application/octet-stream": {}}, "description": "the artefact's bytes"},
-    206: {"content": {"application/octet-stream": {}}, "description": "the requested byte range"},
+    200: {"content": {m: {} for m in MEDIA_TYPES}, "description": "the artefact's bytes (its own media type)"},
+    206: {"content": {m: {} for m in MEDIA_TYPES}, "description": "the requested byte range"},
     304: {"description": "not modified (If-None-Match matched the sha256 ETag)"},
     416: {"model": ErrorBody, "description": "the range lies outside the artefact"}, **E},
     response_class=Response, summary="Download an artefact")
