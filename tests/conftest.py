@@ -71,9 +71,9 @@ def run_checker(mesh: Path, layers: Path, support: bool = True) -> subprocess.Co
 #: modules whose tests share an expensive module-scoped fixture (a running service, a plan):
 #: under ``pytest -n 2 --dist loadgroup`` each runs on one worker, so the fixture is built once
 #: (with plain ``--dist load`` every worker that gets one of its tests builds it again)
-WHOLE_MODULES = {"test_agent_motion", "test_agent_sim", "test_agent_verify", "test_fanout", "test_gcode",
-                 "test_chaos_regressions", "test_machine_protocol", "test_plan_errors", "test_previews", "test_service_api",
-                 "test_viewer_data", "test_viewer_js", "test_web_ui", "test_webhooks"}
+WHOLE_MODULES = {"test_agent_motion", "test_agent_sim", "test_agent_verify", "test_chaos_regressions", "test_fanout",
+                 "test_fuzz_regressions", "test_gcode", "test_machine_protocol", "test_plan_errors", "test_previews",
+                 "test_service_api", "test_viewer_data", "test_viewer_js", "test_web_ui", "test_webhooks"}
 #: modules that drive the fake UR controller on the fixed UR ports (an inter-process lock keeps
 #: them apart): one group, one worker, so no worker idles waiting for the other's lock
 FAKE_UR_MODULES = {"test_ur_driver", "test_agent_fake_ur"}
