@@ -11,6 +11,7 @@ import math
 import numpy as np
 from scipy.spatial import cKDTree
 
+from .constants import tol
 from .errors import VerificationFailed
 from .grid import FaceGrid
 from .neighbourhood import plate_faces
@@ -59,8 +60,10 @@ def verify_layers(part: Part, layers: list[Layer], params: PlanParams) -> dict:
             problems.append(f"layer {L.index}: t does not increase ({L.t} after {prev_t})")
         prev_o, prev_n, prev_t = L.origin, n, L.t
     above = float(((part.vertices - prev_o) @ prev_n).max()) if layers else math.inf
-    if above > 0.5 * kmin:
-        problems.append(f"the part reaches {above:.3f} mm above the last plane")
+    # the sequence ends with a plane tol.top below the top: a limit under it (k_min < 2 µm) would
+    # refuse every plan (2000 layers of a 30 mm cylinder did); tools/check_plan.py takes 0.5·k_max
+    if above > max(0.5 * kmin, 2.0 * tol.top):
+        problems.append(f"the part reaches {above:.4f} mm above the last plane")
     vol = float(sum(L.volume for L in layers))
     rel = abs(vol - part.volume) / part.volume
     if rel > 0.005:
