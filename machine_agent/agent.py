@@ -76,18 +76,32 @@ class Agent:
         for st in self.journal.unfinished():
             reason = (f"agent restarted; layer {st.open_layer} was cut short" if st.open_layer is not None
                       else "agent restarted")
+            self.journal.append(st.job_id, "interrupted", st.layers_done, token=st.token, reason=reason,
+                                open_layer=st.open_layer)
+            out.append(st.job_id)
+            log.warning("job %s: interrupted at layer %s (%s)", st.job_id, st.layers_done, reason)
+        # every end journalled here and not yet acknowledged: the interruptions just found, and a
+        # run whose end was journalled just before the agent stopped (it would otherwise stay
+        # ``printing`` until its lease lapsed, then ``interrupted`` at a stale layer)
+        for st in self.journal.unreported():
+            end = st.end or {}
+            detail = dict(end.get("detail") or {})
+            outcome = {"finished": "done", "aborted": "aborted"}.get(end.get("kind"), "interrupted")
+            reason = detail.pop("reason", None)
+            if outcome == "aborted" and end.get("layer") is not None:
+                detail.setdefault("layer", end["layer"])
             try:
-                self.client.finish(st.job_id, st.token or "", "interrupted", layers_done=st.layers_done,
-                                   reason=reason, detail={"open_layer": st.open_layer})
+                self.client.finish(st.job_id, st.token or "", outcome, layers_done=st.layers_done,
+                                   reason=None if reason is None else str(reason)[:2000], detail=detail)
             except LeaseLost:
-                pass                                  # the service already made it interrupted (lease lapsed)
+                pass                                  # the claim is gone (lease lapsed, or reported before)
             except ServiceError as exc:
                 if isinstance(exc, ServiceUnavailable):
                     raise
-                log.warning("could not report job %s interrupted: %s", st.job_id, exc)
-            self.journal.append(st.job_id, "interrupted", st.layers_done, token=st.token, reason=reason)
-            out.append(st.job_id)
-            log.warning("job %s: interrupted at layer %s (%s)", st.job_id, st.layers_done, reason)
+                log.warning("could not report the end (%s) of job %s: %s", outcome, st.job_id, exc)
+            self.journal.append(st.job_id, "reported", st.layers_done, token=st.token, outcome=outcome)
+            if st.job_id not in out and outcome != "interrupted":
+                log.warning("job %s: its end (%s) is reported after a restart", st.job_id, outcome)
         return out
 
     # ----------------------------------------------------------------- the robot
@@ -138,6 +152,7 @@ class Agent:
             self.journal.append(jid, "aborted", claim.resume_from, token=token, reason=code, message=msg)
             self.client.finish(jid, token, "aborted", reason=f"{code}: {msg}"[:2000],
                                detail={"refused_before_motion": True, "code": code})
+            self.journal.append(jid, "reported", claim.resume_from, token=token, outcome="aborted")
             log.error("job %s refused before any motion: %s: %s", jid, code, msg)
             return Outcome("aborted", claim.resume_from, code, {"refused_before_motion": True})
         ex = Executor(self.driver, self.extruder, self.journal, self.cfg,
@@ -147,8 +162,9 @@ class Agent:
         try:
             self.client.heartbeat("printing", jid, claim.resume_from)
             out = ex.run(jid, token, prog, q, claim.resume_from, lift)
-            if out.reason == "lease_lost":
-                return out                            # not ours any more: nothing to report
+            if out.reason == "lease_lost":             # not ours any more: nothing to report
+                self.journal.append(jid, "reported", out.layers_done, token=token, outcome="lease_lost")
+                return out
             self._report_end(jid, token, out)         # the lease keeper keeps the claim alive meanwhile
         finally:
             keeper.done.set()
@@ -165,16 +181,17 @@ class Agent:
             try:
                 self.client.finish(jid, token, out.status, layers_done=out.layers_done,
                                    reason=out.reason, detail=out.detail)
-                return
             except LeaseLost:
                 log.error("job %s: the lease was lost before the end could be reported", jid)
-                return
             except ServiceUnavailable as exc:
                 if self.stop.is_set():
                     raise
                 log.warning("job %s: the end (%s) could not be reported (%s); retrying", jid, out.status, exc)
                 self.stop.wait(delay)
                 delay = min(2 * delay, 5.0)
+                continue
+            self.journal.append(jid, "reported", out.layers_done, token=token, outcome=out.status)
+            return
 
     def _progress(self, claim: ClaimedJob, layers_done: int, detail: dict) -> str | None:
         try:

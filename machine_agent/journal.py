@@ -7,7 +7,10 @@ moves on, so after a crash or a power cut the journal says exactly which layers 
 executed and which one was cut short.
 
 On restart the agent asks :meth:`Journal.state`: a layer started and never done is where the
-job was *interrupted*; it is reported to the service and never continued silently. A new run
+job was *interrupted*; it is reported to the service and never continued silently. Once the
+service has acknowledged how a run ended the agent appends ``reported``; an end journalled but
+never acknowledged (a crash between the two) is reported again on restart
+(:meth:`Journal.unreported`). A new run
 of the job (an operator's resume) may start only at or after the last layer done
 (:meth:`Journal.check_start`): an executed layer is never printed twice.
 """
@@ -52,6 +55,8 @@ class JobState:
     finished: bool                   # the job's last run ended (done / aborted / interrupted recorded)
     last_kind: str | None
     token: str | None                # the claim of the latest run
+    reported: bool = True            # the service acknowledged the latest run's end ('reported' after it)
+    end: dict | None = None          # the latest run's end entry: kind, layer, detail
 
 
 class Journal:
@@ -86,12 +91,14 @@ class Journal:
     def state(self, job_id: str) -> JobState:
         done = set()
         open_layer = None
-        last_kind = token = None
-        finished = False
+        last_kind = token = end = None
+        finished, reported = False, True
         for e in self.entries(job_id):
             last_kind = e["kind"]
             if e["kind"] == "claimed":
-                token, finished, open_layer = e["token"], False, None
+                token, finished, open_layer, reported, end = e["token"], False, None, True, None
+            elif e["kind"] == "reported":
+                reported = True
             elif e["kind"] == "layer_started":
                 open_layer = e["layer"]
             elif e["kind"] == "layer_done":
@@ -99,9 +106,11 @@ class Journal:
                 if open_layer == e["layer"]:
                     open_layer = None
             elif e["kind"] in ("finished", "aborted", "interrupted"):
-                finished = True
+                finished, reported = True, False
+                end = {"kind": e["kind"], "layer": e["layer"], "detail": e["detail"]}
         # a resumed run starts after the last completed layer, so "one past the highest" is the end
-        return JobState(job_id, max(done) + 1 if done else 0, open_layer, finished, last_kind, token)
+        return JobState(job_id, max(done) + 1 if done else 0, open_layer, finished, last_kind, token,
+                        reported, end)
 
     def times_done(self, job_id: str) -> dict[int, int]:
         """How often each layer was completed (the tests' "exactly once" evidence)."""
@@ -115,6 +124,12 @@ class Journal:
         """Jobs whose latest run never recorded an end: the robot stopped in them (crash)."""
         ids = [r[0] for r in self._db.execute("SELECT DISTINCT job_id FROM entries")]
         return [st for st in (self.state(j) for j in ids) if not st.finished]
+
+    def unreported(self) -> list[JobState]:
+        """Jobs whose latest run ended here but whose end the service never acknowledged (the
+        agent stopped between journalling the end and reporting it)."""
+        ids = [r[0] for r in self._db.execute("SELECT DISTINCT job_id FROM entries")]
+        return [st for st in (self.state(j) for j in ids) if st.finished and not st.reported]
 
     def check_start(self, job_id: str, from_layer: int) -> None:
         """Refuse a run that would execute a layer this robot has already completed."""

@@ -6,6 +6,8 @@
   operator's resume from there was refused by the journal (every layer had been executed), so
   a completely printed job ended ``aborted`` and could never become ``done``. The agent now
   waits for the service (the lease keeper renews the claim meanwhile) and reports the end.
+* The same when the agent dies between journalling the end and reporting it: the journal now
+  records the service's acknowledgement (``reported``) and a restart re-sends an end without one.
 """
 from __future__ import annotations
 
@@ -43,6 +45,43 @@ def test_the_end_of_a_print_is_reported_once_the_service_answers_again(svc, tmp_
     assert len(calls) == 4
     j = job(svc, jid)
     assert j["state"] == "done" and j["layers_done"] == n
+
+
+class _Crash(BaseException):
+    """The agent process dying (SIGKILL) at a chosen instant."""
+
+
+def test_an_end_journalled_but_never_reported_is_reported_after_a_restart(svc, tmp_path):  # noqa: F811
+    """The agent dies between journalling a run's end and reporting it: the restarted agent
+    sends the journalled end (the job becomes ``done``, not ``interrupted`` at a stale layer
+    that the journal would then refuse to print again) and records that it did, once."""
+    from machine_agent.journal import Journal
+
+    jid, n = planned_and_released(svc, machine="chaos-2")
+    agent = make_agent(svc, tmp_path, machine="chaos-2")
+
+    def finish(*a, **kw):
+        raise _Crash()
+    agent.client.finish = finish
+    try:
+        with pytest.raises(_Crash):
+            agent.run_once()
+    finally:
+        agent.close()
+    st = Journal(tmp_path / "journal.db").state(jid)
+    assert st.finished and not st.reported and st.layers_done == n
+    assert job(svc, jid)["state"] == "printing"
+    again = make_agent(svc, tmp_path, machine="chaos-2")      # start() runs the recovery
+    try:
+        j = job(svc, jid)
+        assert j["state"] == "done" and j["layers_done"] == n, j
+        journal = Journal(tmp_path / "journal.db")
+        assert journal.state(jid).reported and journal.unreported() == []
+        assert journal.times_done(jid) == {k: 1 for k in range(n)}
+        again.recover()                                         # a second start sends nothing more
+        assert [e["kind"] for e in journal.entries(jid)].count("reported") == 1
+    finally:
+        again.close()
 
 
 def _start_api(port: int, env: dict, log) -> Proc:
