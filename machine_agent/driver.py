@@ -168,6 +168,19 @@ def rotation_angle_between(r0, r1) -> float:
     return float(np.linalg.norm(_matrix_to_rotvec(_rotvec_to_matrix(r0).T @ _rotvec_to_matrix(r1))))
 
 
+def run_motion_callback(callback: Callable[[], None], stop: Callable[[], None]) -> None:
+    """Call a move's ``on_start`` / ``on_end``; when it raises, stop the robot (best effort)
+    and re-raise."""
+    try:
+        callback()
+    except BaseException:
+        try:
+            stop()
+        except DriverError:
+            pass
+        raise
+
+
 def _rotvec_to_matrix(r) -> np.ndarray:
     r = np.asarray(r, dtype=np.float64)
     th = float(np.linalg.norm(r))
@@ -280,12 +293,20 @@ class RobotDriver(ABC):
         """Linear tool move to ``pose``; returns when the robot is there."""
 
     @abstractmethod
-    def move_path(self, poses, speed, accel: float, blend: float) -> np.ndarray:
+    def move_path(self, poses, speed, accel: float, blend: float,
+                  on_start: Callable[[], None] | None = None,
+                  on_end: Callable[[], None] | None = None) -> np.ndarray:
         """One blended moveL path through ``poses`` (n, 6); returns when the last pose is reached.
 
         ``speed`` is one tool speed (m/s) or one per waypoint, (n,): the speed of the segment
         that ends at that waypoint. Returns the waypoints as the controller received them, shape (n, 9): pose, speed,
         accel, blend (blend limited to half of the adjacent segments, 0 at the last point).
+
+        ``on_start`` (the extruder's switch) is called once, as soon as the controller reports
+        the path's motion under way, and before this returns; never when the path is refused
+        before it starts. ``on_end`` (the extruder's off) is called once, as soon as the motion
+        is seen ended, before the arrival checks. What either raises propagates after the robot
+        has been told to stop.
         """
 
     def servo_l(self, pose, dt: float = 0.002, lookahead_time: float = 0.1, gain: float = 300.0) -> None:
@@ -520,7 +541,9 @@ class SimDriver(RobotDriver):
         self._tcp = pose.copy()
         rec["result"] = "ok"
 
-    def move_path(self, poses, speed, accel: float, blend: float) -> np.ndarray:
+    def move_path(self, poses, speed, accel: float, blend: float,
+                  on_start: Callable[[], None] | None = None,
+                  on_end: Callable[[], None] | None = None) -> np.ndarray:
         poses = as_path(poses)
         speeds = as_speeds(speed, len(poses), TOOL_SPEED_MAX)
         accel = check_range(accel, 0.0, TOOL_ACCEL_MAX, "tool acceleration", open_low=True)
@@ -535,6 +558,9 @@ class SimDriver(RobotDriver):
         rec = self._record("move_path", waypoints=sent, speed=speed, accel=accel, blend=blend)
         fault = self._begin_move(rec)
         self._servoing = False
+        if on_start is not None:
+            rec["started_at"] = self.sim_time
+            run_motion_callback(on_start, self.stop)
         self.sim_time += estimate_linear_duration(self._tcp, sent[:, :6], sent[:, 6], accel) * (
             self.stop_fraction if fault else 1.0)
         if fault:
@@ -544,6 +570,9 @@ class SimDriver(RobotDriver):
             rec["reached"] = reached
             self._interrupt(rec, fault)
         self._tcp = sent[-1, :6].copy()
+        if on_end is not None:
+            rec["ended_at"] = self.sim_time
+            run_motion_callback(on_end, self.stop)
         rec["result"] = "ok"
         return sent
 

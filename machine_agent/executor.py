@@ -105,9 +105,13 @@ class Executor:
                     elif isinstance(mot, Travel):
                         self.driver.move_path(mot.poses, min(mot.speed, m.max_speed), m.acceleration, 0.0)
                     elif isinstance(mot, PrintLoop):
-                        self.extruder.start(mot.rate, mot.filament)
-                        self.driver.move_path(mot.poses, mot.speeds, m.acceleration, m.blend)
-                        self.extruder.stop()
+                        # the rate is set while the nozzle stands still; the feed starts once the
+                        # controller has the path under way (no dwell during its upload) and stops
+                        # as soon as the motion is seen ended (before the arrival checks)
+                        self.extruder.prepare(mot.rate, mot.filament)
+                        self.driver.move_path(mot.poses, mot.speeds, m.acceleration, m.blend,
+                                              on_start=lambda mot=mot: self.extruder.start(mot.rate, mot.filament),
+                                              on_end=self.extruder.stop)
                 self.journal.append(job_id, "layer_done", k, token=token)
                 done = k + 1
                 self.controls.command(self.progress(done, {"layer": k}))

@@ -2,8 +2,15 @@
 
 The executor keeps each loop's filament rate ``R`` constant and modulates the TCP speed per
 segment so that every segment receives exactly the plan's E (see :mod:`machine_agent.motion`).
-An extruder therefore only needs ``start(rate)`` and ``stop()``. Rates are in mm/s of
-filament.
+An extruder therefore only needs ``prepare(rate)``, ``start(rate)`` and ``stop()``. Rates are
+in mm/s of filament.
+
+Timing: ``prepare`` runs while the nozzle stands at the loop's first point, before the path is
+sent; it does everything that feeds no filament (the analog rate). ``start`` is the robot
+driver's ``on_start`` callback: it runs once the controller reports the loop's motion under
+way, so the nozzle never dwells with the extruder on while the path is uploaded (a UR restarts
+its control script for every ``moveL`` path: 15-150 ms, see ``bench/RESULTS.md``). ``stop``
+is the driver's ``on_end``: it runs as soon as the motion is seen ended.
 
 * :class:`SimExtruder` records the commands (dry runs, tests).
 * :class:`UrIoExtruder` drives a stepper controller from the UR's outputs through RTDE IO:
@@ -22,6 +29,7 @@ class ExtruderError(Exception):
 
 
 class Extruder(Protocol):
+    def prepare(self, rate: float, filament: float) -> None: ...
     def start(self, rate: float, filament: float) -> None: ...
     def stop(self) -> None: ...
     def close(self) -> None: ...
@@ -31,6 +39,9 @@ class SimExtruder:
     def __init__(self) -> None:
         self.commands: list[tuple[float, str, float, float]] = []
         self.on = False
+
+    def prepare(self, rate: float, filament: float) -> None:
+        self.commands.append((time.monotonic(), "prepare", float(rate), float(filament)))
 
     def start(self, rate: float, filament: float) -> None:
         self.commands.append((time.monotonic(), "start", float(rate), float(filament)))
@@ -51,20 +62,32 @@ class UrIoExtruder:
     def __init__(self, driver, digital_pin: int, analog_pin: int | None, max_rate: float) -> None:
         self.driver, self.dpin, self.apin, self.max_rate = driver, digital_pin, analog_pin, max_rate
         self.on = False
+        self._level: float | None = None          # the analog level set by prepare()
 
-    def start(self, rate: float, filament: float) -> None:
+    def prepare(self, rate: float, filament: float) -> None:
+        """Set the analog rate while the enable is off (the motor does not turn)."""
         if rate > self.max_rate * (1 + 1e-9):
             raise ExtruderError(f"filament rate {rate:.3f} mm/s exceeds the extruder's {self.max_rate} mm/s")
         if self.apin is not None:
-            self.driver.set_analog_out(self.apin, rate / self.max_rate)
+            level = rate / self.max_rate
+            self.driver.set_analog_out(self.apin, level)
+            self._level = level
+
+    def start(self, rate: float, filament: float) -> None:
+        """Switch the enable on (the analog rate too, unless prepare() already set this one)."""
+        if self.apin is not None and self._level != rate / self.max_rate:
+            self.prepare(rate, filament)
+        elif rate > self.max_rate * (1 + 1e-9):
+            raise ExtruderError(f"filament rate {rate:.3f} mm/s exceeds the extruder's {self.max_rate} mm/s")
         self.driver.set_digital_out(self.dpin, True)
         self.on = True
 
     def stop(self) -> None:
         self.driver.set_digital_out(self.dpin, False)
-        if self.apin is not None:
-            self.driver.set_analog_out(self.apin, 0.0)
         self.on = False
+        if self.apin is not None:
+            self._level = None
+            self.driver.set_analog_out(self.apin, 0.0)
 
     def close(self) -> None:
         if self.on:
@@ -106,6 +129,9 @@ class SerialExtruder:
                 raise ExtruderError(f"unexpected extruder reply {reply!r} to {line!r}")
             if time.monotonic() > end:
                 raise ExtruderError(f"no 'ok' from the extruder within {self.timeout:g} s for {line!r}")
+
+    def prepare(self, rate: float, filament: float) -> None:
+        """Nothing to set up: one ``G1`` both sets the rate and feeds."""
 
     def start(self, rate: float, filament: float) -> None:
         self._cmd(f"G1 E{filament:.5f} F{rate * 60.0:.3f}")

@@ -89,6 +89,7 @@ from .driver import (
     estimate_linear_duration,
     pose_error,
     quantize_like_ur_rtde,
+    run_motion_callback,
 )
 
 DASHBOARD_PORT = 29999
@@ -554,7 +555,13 @@ class UrRtdeDriver(RobotDriver):
             return 1.0
 
     def _await_motion(self, what: str, done: Callable[[int, bool], bool], duration_estimate: float,
-                      target_pose=None, target_q=None) -> None:
+                      target_pose=None, target_q=None,
+                      on_running: tuple[Callable[[int, bool], bool], Callable[[], None]] | None = None,
+                      on_done: Callable[[], None] | None = None) -> None:
+        """Poll until ``done(op, running)``; ``on_running = (started, callback)`` calls
+        ``callback`` once, at the first poll where ``started(op, running)`` holds (at the
+        latest, at the poll that sees the motion done); ``on_done`` is called at that poll,
+        before the arrival checks."""
         timeout = self.motion_timeout_factor * duration_estimate / self._speed_fraction() + self.motion_timeout_margin
         deadline = time.monotonic() + timeout
         while True:
@@ -574,7 +581,12 @@ class UrRtdeDriver(RobotDriver):
             except RuntimeError as e:
                 err = _map_runtime_error(e, what)
                 self._fail(err.kind, err.message, abandon=True)
+            if on_running is not None and on_running[0](op, running):
+                callback, on_running = on_running[1], None
+                run_motion_callback(callback, self.stop)
             if done(op, running):
+                if on_done is not None:
+                    run_motion_callback(on_done, self.stop)
                 break
             if time.monotonic() > deadline:
                 try:
@@ -632,7 +644,9 @@ class UrRtdeDriver(RobotDriver):
         self._servoing = False
         self._await_motion("moveL", lambda op, running: op != op0 and not running, est, target_pose=pose)
 
-    def move_path(self, poses, speed, accel: float, blend: float) -> np.ndarray:
+    def move_path(self, poses, speed, accel: float, blend: float,
+                  on_start: Callable[[], None] | None = None,
+                  on_end: Callable[[], None] | None = None) -> np.ndarray:
         poses = as_path(poses)
         speeds = as_speeds(speed, len(poses), TOOL_SPEED_MAX)
         accel = check_range(accel, 0.0, TOOL_ACCEL_MAX, "tool acceleration", open_low=True)
@@ -652,8 +666,11 @@ class UrRtdeDriver(RobotDriver):
                       self.path_upload_timeout + self.path_upload_timeout_per_waypoint * len(sent),
                       script_restart=True)
         self._servoing = False
+        # the path is under way once the new script instance reports its first async operation
         self._await_motion(f"moveL(path of {len(sent)})", lambda op, running: op != 0 and not running, est,
-                           target_pose=sent[-1, :6])
+                           target_pose=sent[-1, :6],
+                           on_running=None if on_start is None else (lambda op, running: op != 0, on_start),
+                           on_done=on_end)
         return sent
 
     def servo_l(self, pose, dt: float = 0.002, lookahead_time: float = 0.1, gain: float = 300.0) -> None:

@@ -4,6 +4,7 @@ and extruder IO is compared with the plan."""
 from __future__ import annotations
 
 import faulthandler
+import re
 
 import numpy as np
 import pytest
@@ -68,6 +69,19 @@ def test_a_job_printed_on_the_fake_controller(svc, fake, tmp_path):  # noqa: F81
         np.testing.assert_allclose(np.array(fractions) * 12.0, [m.rate for m in loops], rtol=1e-5)   # mm/s
         on = [e for e in fake.commands("setStandardDigitalOut") if e["pin"] == 2]
         assert [e["value"] for e in on] == [True, False] * len(loops)
+        # timing, from the controller's own log: each loop's rate is set before its path arrives,
+        # the feed is enabled only after the path has arrived (the nozzle does not stand extruding
+        # while the script restarts) and disabled only after that path's motion has ended
+        ev = [e for e in fake.events() if (e["event"] == "motion_done" and e["cmd"] == "movePath")
+              or (e["event"] == "command" and (e["cmd"] == "movePath" or (e["cmd"] == "setStandardDigitalOut"
+                                                                          and e["pin"] == 2)
+                                               or (e["cmd"] == "setAnalogOutputVoltage" and e["value"] > 0)))]
+        seq = ["rate" if e["event"] == "command" and e["cmd"] == "setAnalogOutputVoltage" else
+               "path" if e["event"] == "command" and e["cmd"] == "movePath" else
+               "end" if e["event"] == "motion_done" else ("on" if e["value"] else "off") for e in ev]
+        printed = "".join({"rate": "r", "path": "p", "on": "1", "end": "e", "off": "0"}[x] for x in seq)
+        # (motions run 200× fast here, so a loop may end before its enable arrives: "e1")
+        assert re.fullmatch(r"(?:pe)*(?:rp(?:1e|e1)0(?:pe)*)+", printed), printed[:200]
     finally:
         agent.close()
 

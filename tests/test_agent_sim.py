@@ -83,6 +83,15 @@ def test_a_released_job_is_printed_once(svc, tmp_path):
     jid, n = planned_and_released(svc)
     drv = sim()
     agent = make_agent(svc, tmp_path, drv)
+    # the feed starts inside each loop's move_path, once it is under way (not before its upload)
+    starts_in = []
+    real_start = agent.extruder.start
+
+    def start(rate, filament):
+        call = drv.calls[-1]
+        starts_in.append((call["method"], "started_at" in call, "result" in call))
+        real_start(rate, filament)
+    agent.extruder.start = start
     out = agent.run_once()
     assert out.status == "done" and out.layers_done == n
     j = job(svc, jid)
@@ -108,6 +117,10 @@ def test_a_released_job_is_printed_once(svc, tmp_path):
     np.testing.assert_allclose(sent, want, atol=1e-9)
     fed = sum(f for _t, kind, _r, f in agent.extruder.commands if kind == "start")
     assert fed == pytest.approx(prog.e.sum(), rel=1e-9)
+    kinds = [kind for _t, kind, _r, _f in agent.extruder.commands]
+    loops = kinds.count("start")
+    assert loops > 0 and kinds == ["prepare", "start", "stop"] * loops
+    assert starts_in == [("move_path", True, False)] * loops
     assert agent.run_once() is None                                     # nothing more to do
 
 

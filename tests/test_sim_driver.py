@@ -118,6 +118,32 @@ def test_moves_are_exact_and_recorded(sim):
     assert sim.sim_time > 0
 
 
+def test_move_path_on_start_is_called_once_unless_the_path_is_refused(sim):
+    path = np.array([_p(dx=0.01 * i) for i in range(1, 4)])
+    calls = []
+    sim.move_path(path, 0.1, 1.0, 0.0, on_start=lambda: calls.append(sim.calls[-1]["method"]),
+                  on_end=lambda: calls.append(sim.tcp_pose().tolist() == path[-1].tolist()))
+    assert calls == ["move_path", True]
+    calls.clear()
+    sim.move_path(path, 0.1, 1.0, 0.0, on_start=lambda: calls.append(sim.calls[-1]["method"]))
+    assert calls == ["move_path"]
+    sim.trigger("protective_stop")
+    with pytest.raises(DriverError):
+        sim.move_path(path, 0.1, 1.0, 0.0, on_start=lambda: calls.append("late"))
+    assert calls == ["move_path"], "on_start ran for a path the robot refused"
+
+
+def test_a_failing_on_start_stops_the_robot_and_propagates(sim):
+    start = sim.tcp_pose()
+
+    def jam():
+        raise RuntimeError("extruder jammed")
+    with pytest.raises(RuntimeError, match="jammed"):
+        sim.move_path(np.array([_p(dx=0.05)]), 0.1, 1.0, 0.0, on_start=jam)
+    assert sim.calls[-1]["method"] == "stop"
+    np.testing.assert_array_equal(sim.tcp_pose(), start)
+
+
 def test_path_with_per_waypoint_speeds(sim):
     path = np.array([_p(dx=0.01 * i) for i in range(1, 4)])
     sent = sim.move_path(path, [0.1, 0.2, 0.05], 1.0, 0.0)

@@ -281,6 +281,41 @@ def test_move_path_waypoints_speeds_and_blends_as_sent(driver, fake):
     assert len(done) == 1
 
 
+def test_move_path_calls_on_start_once_the_path_is_under_way(driver, fake):
+    """The extruder's switches: on_start is called once, after the controller has the path and
+    is moving it, before the motion ends (so the nozzle never dwells, extruding, during the
+    path's upload); on_end once, after the motion has ended."""
+    start = driver.tcp_pose()
+    poses = np.array([_offset(start, dx=0.03), _offset(start, dx=0.06)])      # 0.6 s at 0.1 m/s
+    seen = []
+
+    def probe(what):
+        paths = fake.commands("movePath")
+        ended = [e for e in fake.events("motion_done") if e["cmd"] == "movePath"]
+        seen.append((what, len(paths), len(ended), pose_error(driver.tcp_pose(), poses[-1])[0]))
+    driver.move_path(poses, 0.1, 1.0, 0.0, on_start=lambda: probe("start"), on_end=lambda: probe("end"))
+    assert [s[0] for s in seen] == ["start", "end"], seen
+    (_, n_paths, n_ended, left), (_, _, n_ended_after, _) = seen
+    assert n_paths == 1 and n_ended == 0, seen
+    assert left > 0.005, f"the path was {left * 1000:.1f} mm from its end: on_start came late"
+    assert n_ended_after == 1, "on_end came before the motion had ended"
+    np.testing.assert_allclose(driver.tcp_pose(), poses[-1], atol=1e-9)
+
+
+def test_a_failing_on_start_stops_the_path_and_propagates(driver, fake):
+    start = driver.tcp_pose()
+    poses = np.array([_offset(start, dx=0.05)])
+
+    def on_start():
+        raise RuntimeError("extruder jammed")
+    with pytest.raises(RuntimeError, match="jammed"):
+        driver.move_path(poses, 0.05, 1.0, 0.0, on_start=on_start)
+    assert fake.commands("stopL"), "the robot was not told to stop"
+    time.sleep(0.2)
+    assert not [e for e in fake.events("motion_done") if e["cmd"] == "movePath"], "the path ran to its end"
+    assert pose_error(driver.tcp_pose(), poses[0])[0] > 0.01
+
+
 def test_move_path_per_waypoint_speeds_and_clamped_blends(driver, fake):
     start = driver.tcp_pose()
     poses = np.array([_offset(start, dx=0.001 * i) for i in (1, 2, 5)])
@@ -539,3 +574,51 @@ def test_benchmark_path_vs_servo(fake):  # pragma: no cover - measurement only
         fake.restart()
     for r in rows:
         print(" | ".join(str(x) for x in r))
+
+
+@pytest.mark.skipif(not os.environ.get("HOLLOWPRINT_UR_BENCH"), reason="set HOLLOWPRINT_UR_BENCH=1 to measure")
+def test_benchmark_extruder_dwell(fake):  # pragma: no cover - measurement only
+    """Real-time loops (time_scale 1, 20 loops of 40 waypoints over 40 mm at 20 mm/s): how long
+    the feed is on while the nozzle stands still, at the loop's start and end, with the enable
+    switched before the path is sent (the agent's old order) and from move_path's on_start."""
+    from machine_agent.extruder import UrIoExtruder
+    faulthandler.dump_traceback_later(600, exit=True)
+    fake.restart()
+    d = make_driver(stall_timeout=2.0)
+    d.connect()
+    ex = UrIoExtruder(d, 2, 0, 12.0)
+    out = {}
+    try:
+        p0 = d.tcp_pose()
+        for mode in ("before upload", "on_start", "on_start + on_end"):
+            fake.begin()
+            for i in range(20):
+                sign = 1 if i % 2 == 0 else -1
+                start = d.tcp_pose()
+                poses = np.array([_offset(start, dx=sign * 0.001 * k) for k in range(1, 41)])
+                ex.prepare(3.0, 1.0)
+                if mode == "before upload":
+                    ex.start(3.0, 1.0)
+                    d.move_path(poses, 0.02, 1.0, 0.0005)
+                    ex.stop()
+                elif mode == "on_start":
+                    d.move_path(poses, 0.02, 1.0, 0.0005, on_start=lambda: ex.start(3.0, 1.0))
+                    ex.stop()
+                else:
+                    d.move_path(poses, 0.02, 1.0, 0.0005, on_start=lambda: ex.start(3.0, 1.0), on_end=ex.stop)
+            ev = fake.events()
+            ons = [e["t"] for e in ev if e["event"] == "command" and e["cmd"] == "setStandardDigitalOut" and e["value"]]
+            offs = [e["t"] for e in ev if e["event"] == "command" and e["cmd"] == "setStandardDigitalOut"
+                    and not e["value"]]
+            done = [e for e in ev if e["event"] == "motion_done" and e["cmd"] == "movePath"]
+            begin = np.array([e["t"] - e["duration"] for e in done])
+            end = np.array([e["t"] for e in done])
+            out[mode] = (np.array(ons) - begin, np.array(offs) - end)
+        d.move_l(p0, 0.1, 1.0)
+    finally:
+        d.close()
+        fake.restart()
+    for mode, (lead, lag) in out.items():
+        print(f"{mode}: enable - motion start ms: median {np.median(lead) * 1e3:.1f} "
+              f"[{lead.min() * 1e3:.1f}, {lead.max() * 1e3:.1f}]; "
+              f"disable - motion end ms: median {np.median(lag) * 1e3:.1f} [{lag.min() * 1e3:.1f}, {lag.max() * 1e3:.1f}]")
