@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 import threading
+import time
 from pathlib import Path
 
 from .client import ChecksumMismatch, ClaimedJob, LeaseLost, ServiceClient, ServiceError, ServiceUnavailable
@@ -30,20 +31,37 @@ class NeedsRestart(Exception):
 
 
 class _LeaseKeeper(threading.Thread):
+    """Renews the claim every ``period`` s. While the service cannot be reached the robot keeps
+    printing, but only as long as the lease lasts by the agent's own clock (counted from the
+    *sending* of the last renewal that succeeded, less a margin): after that the service has
+    made the job ``interrupted`` and it is no longer this robot's to print, so the run stops."""
+
     def __init__(self, client: ServiceClient, claim: ClaimedJob, period: float, ex: Executor) -> None:
         super().__init__(daemon=True, name="lease")
         self.client, self.claim, self.period, self.ex = client, claim, period, ex
         self.done = threading.Event()
+        lease = float(claim.lease_seconds)
+        self.lease_s = lease
+        self.margin = min(5.0, 0.2 * lease)
+        self.expires = time.monotonic() + lease - self.margin
 
     def run(self) -> None:
-        while not self.done.wait(self.period):
+        while not self.done.wait(min(self.period, max(0.05, self.expires - time.monotonic()))):
+            sent = time.monotonic()
             try:
                 self.ex.controls.command(self.client.renew(self.claim.id, self.claim.token))
+                self.expires = sent + self.lease_s - self.margin
             except LeaseLost as exc:
                 self.ex.controls.why = str(exc)
                 self.ex.controls.lost.set()
                 return
             except ServiceUnavailable as exc:        # keep printing while the lease lasts; retry
+                if time.monotonic() >= self.expires:
+                    self.ex.controls.why = (f"the service has not answered a renewal for {self.lease_s - self.margin:.0f} s "
+                                            f"({exc}): the {self.lease_s:.0f} s lease has lapsed")
+                    self.ex.controls.lost.set()
+                    log.error("job %s: %s; stopping", self.claim.id, self.ex.controls.why)
+                    return
                 log.warning("lease renewal failed (%s); retrying", exc)
 
 
@@ -162,8 +180,12 @@ class Agent:
         try:
             self.client.heartbeat("printing", jid, claim.resume_from)
             out = ex.run(jid, token, prog, q, claim.resume_from, lift)
-            if out.reason == "lease_lost":             # not ours any more: nothing to report
-                self.journal.append(jid, "reported", out.layers_done, token=token, outcome="lease_lost")
+            if out.reason == "lease_lost":
+                # not ours any more; the service accepts this claim's late report of how far the
+                # robot got (layers executed while it could not hear us), else answers lease_lost
+                keeper.done.set()
+                self._report_end(jid, token, Outcome("interrupted", out.layers_done, "lease_lost",
+                                                     {**(out.detail or {}), "why": ex.controls.why[:500]}))
                 return out
             self._report_end(jid, token, out)         # the lease keeper keeps the claim alive meanwhile
         finally:

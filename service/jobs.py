@@ -29,7 +29,7 @@ ALLOWED = {
     JobState.succeeded: {JobState.released},
     JobState.released: {JobState.succeeded, JobState.printing, JobState.cancelled},
     JobState.printing: {JobState.done, JobState.aborted, JobState.interrupted},
-    JobState.interrupted: {JobState.released, JobState.cancelled},
+    JobState.interrupted: {JobState.released, JobState.cancelled, JobState.done},   # done: a late end report
     JobState.aborted: {JobState.released, JobState.cancelled},
     JobState.done: set(),
     JobState.failed: set(),

@@ -5,12 +5,17 @@ released to the machine or its pool with an atomic conditional UPDATE (several a
 race: exactly one wins), and holds the job under a lease that it renews. Every write of the
 agent is conditional on the claim's ``print_token``. A lease that lapses does **not** hand the
 job to another robot: the reconciler makes it ``interrupted`` at the last layer reported, and
-only an operator's resume releases it again (from that layer).
+only an operator's resume releases it again (from that layer). The agent that held the lapsed
+claim (the service was unreachable; the agent stops once the lease has lapsed by its own clock)
+may still report the end it journalled, with the same token: ``layers_done`` then catches up
+with what the robot really executed (never back), and a print that had completed becomes
+``done``. Any other write of the dead claim is ``409 lease_lost``.
 
 Layers are counted from 0; ``layers_done = n`` means layers 0..n-1 were executed.
 """
 from __future__ import annotations
 
+import hashlib
 import secrets
 from datetime import datetime, timedelta
 from typing import Any
@@ -115,15 +120,68 @@ def report_progress(s: Session, job_id: str, token: str, machine_id: str, layers
     return job
 
 
+def _claim_digest(token: str) -> str:
+    """What the job keeps of a lapsed claim's token (enough to recognise its late end report)."""
+    return hashlib.sha256(token.encode()).hexdigest()[:32]
+
+
+def _lapsed_claim(job: Job, token: str, machine_id: str) -> bool:
+    detail = job.print_detail or {}
+    return (job.state == JobState.interrupted.value and job.machine_id == machine_id
+            and detail.get("reason") == "lease lapsed" and isinstance(detail.get("lapsed_claim"), str)
+            and secrets.compare_digest(detail["lapsed_claim"], _claim_digest(token)))
+
+
+def _catch_up(job: Job, layers_done: int | None) -> None:
+    """Move ``layers_done`` forward to an agent's count (never back, never past the plan)."""
+    if layers_done is None:
+        return
+    if layers_done < job.layers_done:
+        raise Conflict(f"layers_done cannot go back ({job.layers_done} → {layers_done})", code="progress_backwards")
+    total = (job.summary or {}).get("layers")
+    if total is not None and layers_done > total:
+        raise Unprocessable(f"the plan has {total} layers, not {layers_done}", code="progress_invalid")
+    job.layers_done = layers_done
+
+
+def _late_end(s: Session, job: Job, machine_id: str, outcome: JobState, reason: str | None,
+              layers_done: int | None, detail: dict[str, Any] | None) -> Job:
+    """The end report of a claim whose lease lapsed: the layers the robot executed while the
+    service could not hear it are recorded; a complete print becomes ``done``, anything else
+    stays ``interrupted`` (an operator resumes it, by default after the last executed layer)."""
+    before = job.layers_done
+    _catch_up(job, layers_done)
+    total = (job.summary or {}).get("layers")
+    info = {**(job.print_detail or {}), "layers_done": job.layers_done,
+            "late_report": {"outcome": outcome.value, "reason": reason, "detail": detail or {}}}
+    actor = f"machine:{machine_id}"
+    if outcome == JobState.done:
+        if total is not None and job.layers_done != total:
+            raise Conflict(f"done after {job.layers_done} of {total} layers", code="incomplete")
+        transition(s, job, JobState.done, actor, f"printed; reported after the lease lapsed (layers done "
+                                                 f"{job.layers_done})", resume_from=job.layers_done, print_detail=info)
+    else:
+        job.resume_from, job.print_detail = job.layers_done, info
+        note_request(s, job, actor, f"{outcome.value} reported after the lease lapsed: layers done "
+                                    f"{before} → {job.layers_done}" + (f" ({reason})" if reason else ""))
+    m = s.get(Machine, machine_id)
+    if m is not None and m.job_id in (None, job.id):
+        m.state = "idle" if outcome == JobState.done else ("fault" if outcome == JobState.aborted else "idle")
+        m.job_id, m.last_seen = None, utcnow()
+    return job
+
+
 def finish(s: Session, job_id: str, token: str, machine_id: str, outcome: JobState, reason: str | None,
            layers_done: int | None, detail: dict[str, Any] | None) -> Job:
-    """The agent ends its claim: ``done``, ``aborted`` (a fault; with the reason) or ``interrupted``."""
+    """The agent ends its claim: ``done``, ``aborted`` (a fault; with the reason) or ``interrupted``.
+    A claim whose lease lapsed may still report its end once (see the module docstring)."""
+    late = s.get(Job, job_id, with_for_update=True, populate_existing=True)   # vs an operator's resume
+    if late is not None:
+        if _lapsed_claim(late, token, machine_id):
+            return _late_end(s, late, machine_id, outcome, reason, layers_done, detail)
     job = _held(s, job_id, token, machine_id)
     total = (job.summary or {}).get("layers")
-    if layers_done is not None:
-        if layers_done < job.layers_done:
-            raise Conflict(f"layers_done cannot go back ({job.layers_done} → {layers_done})", code="progress_backwards")
-        job.layers_done = layers_done
+    _catch_up(job, layers_done)
     if outcome == JobState.done and total is not None and job.layers_done != total:
         raise Conflict(f"done after {job.layers_done} of {total} layers", code="incomplete")
     what = {JobState.done: "printed", JobState.aborted: f"aborted: {reason}",
@@ -178,7 +236,8 @@ def lapse_leases(s: Session, now: datetime | None = None) -> list[str]:
         transition(s, job, JobState.interrupted, "reconciler",
                    f"machine {job.machine_id} stopped renewing its lease; interrupted at layer {job.layers_done}",
                    print_token=None, print_lease_until=None, resume_from=job.layers_done,
-                   print_detail={"reason": "lease lapsed", "layers_done": job.layers_done})
+                   print_detail={"reason": "lease lapsed", "layers_done": job.layers_done,
+                                 "lapsed_claim": _claim_digest(job.print_token or "")})
         out.append(job.id)
     return out
 

@@ -3,12 +3,17 @@ claim → verify → execute → done; faults abort with the layer; a crash is r
 interrupted at the right layer and an operator resume finishes it; every layer runs once."""
 from __future__ import annotations
 
+import dataclasses
+import threading
+import time
+
 import httpx
 import numpy as np
 import pytest
 from service_util import FAST_PARAMS, create_key, service_env, start_api, tiny_column
 
 from machine_agent.agent import Agent
+from machine_agent.client import ServiceUnavailable
 from machine_agent.config import AgentConfig
 from machine_agent.driver import SimDriver
 from machine_agent.extruder import SimExtruder
@@ -263,3 +268,73 @@ def test_two_agents_racing_for_a_pool_job_exactly_one_prints_it(svc, tmp_path):
     assert agents[other].journal.times_done(jid) == {}
     j = job(svc, jid)
     assert j["state"] == "done" and j["machine_id"] == f"race-{w}"
+
+
+class _SlowSim(SimDriver):
+    """A simulated robot whose moves take real time (so a run outlasts a short lease)."""
+
+    def __init__(self, seconds: float, **kw) -> None:
+        super().__init__(**kw)
+        self.seconds = seconds
+
+    def move_l(self, *a, **k):
+        time.sleep(self.seconds)
+        return super().move_l(*a, **k)
+
+    def move_path(self, *a, **k):
+        time.sleep(self.seconds)
+        return super().move_path(*a, **k)
+
+
+def test_an_unreachable_service_stops_the_print_once_the_lease_has_lapsed(svc, tmp_path):
+    """The service stops answering after layer 2 is reported. The robot prints on while the
+    lease lasts by the agent's own clock (1 s here), then stops; once the service answers again
+    the agent reports the layers it really executed, and an operator's default resume
+    continues from there: every layer printed once."""
+    jid, n = planned_and_released(svc, machine="sim-7")
+    drv = _SlowSim(0.1, q0=Ur5Calibration().q_start)
+    agent = make_agent(svc, tmp_path, drv, machine="sim-7")
+    real_claim, real_renew, real_progress, real_finish = (agent.client.claim, agent.client.renew,
+                                                          agent.client.progress, agent.client.finish)
+    down = threading.Event()
+
+    def claim():
+        c = real_claim()
+        return None if c is None else dataclasses.replace(c, lease_seconds=1.0)
+
+    def renew(job_id, token):
+        if down.is_set():
+            raise ServiceUnavailable("connection refused (test)")
+        return real_renew(job_id, token)
+
+    def progress(job_id, token, layers_done, detail=None):
+        if layers_done >= 2:
+            down.set()
+        if down.is_set():
+            raise ServiceUnavailable("connection refused (test)")
+        return real_progress(job_id, token, layers_done, detail)
+
+    tries = []
+
+    def finish(*a, **k):                   # the service is back after two more attempts
+        tries.append(k.get("outcome", a[2] if len(a) > 2 else None))
+        if len(tries) <= 2:
+            raise ServiceUnavailable("connection refused (test)")
+        return real_finish(*a, **k)
+    agent.client.claim, agent.client.renew, agent.client.progress, agent.client.finish = claim, renew, progress, finish
+    out = agent.run_once()
+    assert out.reason == "lease_lost" and 2 <= out.layers_done < n, out
+    assert tries == ["interrupted"] * 3
+    j = job(svc, jid)
+    assert j["state"] == "interrupted" and j["layers_done"] == out.layers_done
+    assert "lapsed" in j["print_detail"]["why"]
+    assert drv.calls[-1]["method"] == "stop" and not agent.extruder.on
+    with client(svc, "operator") as c:
+        assert c.post(f"/v1/jobs/{jid}/resume", json={}).status_code == 200
+    agent.client.claim, agent.client.renew, agent.client.progress, agent.client.finish = (
+        real_claim, real_renew, real_progress, real_finish)
+    drv.seconds = 0.0
+    out2 = agent.run_once()
+    assert out2.status == "done" and out2.layers_done == n
+    assert agent.journal.times_done(jid) == {k: 1 for k in range(n)}
+    assert job(svc, jid)["state"] == "done"

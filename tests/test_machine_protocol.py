@@ -158,6 +158,65 @@ def test_a_lapsed_lease_goes_to_the_operator_not_to_another_robot(w, machines):
     assert cl["resume_from"] == 5 and cl["job"]["machine_id"] == "ur5-b"
 
 
+def _lapse_after_progress(w, who, mid, layers):
+    c = w["c"]
+    jid = planned_job(w)
+    release(w, jid, machine=mid)
+    tok = claim(w, who, mid).json()["token"]
+    body = {"machine_id": mid, "token": tok}
+    c.post(f"/v1/jobs/{jid}/progress", json={**body, "layers_done": layers}, headers=H(w, who))
+    with session_scope(w["s"].database_url) as s:                      # the service heard nothing for long
+        assert jid in lapse_leases(s, now=utcnow() + timedelta(seconds=120))
+    return jid, body
+
+
+def test_the_lapsed_claim_may_still_report_how_far_the_robot_got(w, machines):
+    """The service was unreachable for longer than the lease: the robot printed on (until the
+    lease lapsed by its own clock), so the job is interrupted at a stale layer. The agent's late
+    end report, with the dead claim's token, moves layers_done to what the journal says and
+    the default resume continues there; nothing else of the dead claim is accepted."""
+    c = w["c"]
+    jid, body = _lapse_after_progress(w, "m3", "ur5-c", 2)
+    assert c.get(f"/v1/jobs/{jid}", headers=H(w, "op")).json()["layers_done"] == 2
+    assert c.post(f"/v1/jobs/{jid}/lease", json=body, headers=H(w, "m3")).status_code == 409
+    bad = {**body, "token": body["token"][:-2] + "xx"}
+    r = c.post(f"/v1/jobs/{jid}/finish", json={**bad, "outcome": "interrupted", "layers_done": 4}, headers=H(w, "m3"))
+    assert r.status_code == 409 and r.json()["error"]["code"] == "lease_lost"
+    r = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "interrupted", "layers_done": 4,
+                                              "reason": "lease_lost"}, headers=H(w, "m3"))
+    assert r.status_code == 200, r.text
+    j = r.json()
+    assert j["state"] == "interrupted" and j["layers_done"] == 4
+    assert j["print_detail"]["late_report"]["outcome"] == "interrupted"
+    r = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "interrupted", "layers_done": 3}, headers=H(w, "m3"))
+    assert r.status_code == 409 and r.json()["error"]["code"] == "progress_backwards"
+    r = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "interrupted", "layers_done": 10**6},
+               headers=H(w, "m3"))
+    assert r.status_code == 422
+    assert c.post(f"/v1/jobs/{jid}/resume", json={}, headers=H(w, "op")).status_code == 200
+    cl = claim(w, "m3", "ur5-c").json()
+    assert cl["resume_from"] == 4
+    # once resumed, the old claim is dead for good
+    r = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "interrupted", "layers_done": 5}, headers=H(w, "m3"))
+    assert r.status_code == 409 and r.json()["error"]["code"] == "lease_lost"
+    new = {"machine_id": "ur5-c", "token": cl["token"]}
+    n = cl["job"]["summary"]["layers"]
+    assert c.post(f"/v1/jobs/{jid}/finish", json={**new, "outcome": "done", "layers_done": n},
+                  headers=H(w, "m3")).json()["state"] == "done"
+
+
+def test_a_print_completed_while_the_service_was_away_ends_done(w, machines):
+    c = w["c"]
+    jid, body = _lapse_after_progress(w, "m3", "ur5-c", 1)
+    n = c.get(f"/v1/jobs/{jid}", headers=H(w, "op")).json()["summary"]["layers"]
+    r = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "done", "layers_done": n - 1}, headers=H(w, "m3"))
+    assert r.status_code == 409 and r.json()["error"]["code"] == "incomplete"
+    r = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "done", "layers_done": n}, headers=H(w, "m3"))
+    assert r.status_code == 200 and r.json()["state"] == "done" and r.json()["layers_done"] == n
+    other = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "done", "layers_done": n}, headers=H(w, "m1"))
+    assert other.status_code in (403, 404, 409)
+
+
 def test_resume_only_from_interrupted_or_aborted(w, machines):
     jid = planned_job(w)
     r = w["c"].post(f"/v1/jobs/{jid}/resume", json={}, headers=H(w, "op"))
