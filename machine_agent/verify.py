@@ -74,6 +74,13 @@ def plan_lift(cal: Ur5Calibration, q_now: np.ndarray, lift_mm: float, steps: int
     own axis (the TCP's -z, away from the part it may be touching after a stop), checked with
     the robot-side preflight at ``steps`` points along the way. Returns the lifted TCP pose
     (m, rad, base frame) for a linear move, or None when ``lift_mm`` is 0."""
+    got = plan_lift_joints(cal, q_now, lift_mm, steps)
+    return None if got is None else got[0]
+
+
+def plan_lift_joints(cal: Ur5Calibration, q_now: np.ndarray, lift_mm: float,
+                     steps: int = 8) -> tuple[np.ndarray, np.ndarray] | None:
+    """:func:`plan_lift`, also returning the joints (rad) at the lifted pose."""
     if lift_mm <= 0:
         return None
     T_tool = ur5.pose_to_matrix(np.asarray(cal.tool_offset, float))
@@ -87,7 +94,51 @@ def plan_lift(cal: Ur5Calibration, q_now: np.ndarray, lift_mm: float, steps: int
     if not np.all(pf.ok):
         raise Refused("unreachable", f"the {lift_mm:g} mm retract along the nozzle from the robot's current pose "
                                      f"fails the preflight: {pf.message}; jog the robot clear and resume")
-    return ur5.to_ur_pose_m(T_path[-1])
+    return ur5.to_ur_pose_m(T_path[-1]), np.asarray(pf.q[-1], float)
+
+
+def printed_top_plane(prog: UrProgram, cal: Ur5Calibration, from_layer: int) -> tuple[np.ndarray, float]:
+    """``(n, d)``: the plane (base frame, mm) that everything printed before ``from_layer`` lies
+    below, ``n·x <= d``. It is the plane of layer ``from_layer - 1``, whose print waypoints lie
+    on it with the nozzle along -n (the planes never cross inside the part, so the part printed
+    so far is the part below it); ``d`` is taken at its highest print waypoint. Before layer 0
+    it is the plate (its +z)."""
+    if from_layer <= 0:
+        T = ur5.pose_to_matrix(np.asarray(cal.plate_pose, float))
+        n = T[:3, 2]
+        return n, float(n @ T[:3, 3])
+    sel = np.flatnonzero((prog.layer == from_layer - 1) & (prog.kind == 0))      # Move.PRINT
+    if len(sel) == 0:
+        sel = np.flatnonzero(prog.layer == from_layer - 1)
+    if len(sel) == 0:
+        raise Refused("program_invalid", f"layer {from_layer - 1} has no waypoints")
+    n = -ur5.pose_to_matrix(prog.tcp[sel[0]])[:3, 2]
+    return n, float(np.max(prog.tcp[sel, :3] @ n))
+
+
+def check_approach(prog: UrProgram, cal: Ur5Calibration, q_from: np.ndarray, q_to: np.ndarray, from_layer: int,
+                   margin_mm: float = 1.0, steps: int = 64) -> float:
+    """The joint move (UR ``moveJ``: linear in joint space) that takes the nozzle from the
+    retracted pose to the first waypoint of ``from_layer`` must keep the nozzle tip above
+    everything printed: at ``steps`` points of the joint path (forward kinematics with the tool
+    offset), at least ``margin_mm`` above :func:`printed_top_plane`. Returns the smallest height
+    (mm) found; raises :class:`Refused` (``unsafe_approach``) with where it dips. This guards a
+    resume after an operator jogged the robot, a restart from anywhere, or a resume at a later
+    layer than the one that was cut short."""
+    n, d = printed_top_plane(prog, cal, from_layer)
+    T_tool = ur5.pose_to_matrix(np.asarray(cal.tool_offset, float))
+    a = np.asarray(q_from, float)
+    b = np.asarray(q_to, float)
+    f = np.linspace(0.0, 1.0, steps + 1)
+    tips = (ur5.fk(a[None] + f[:, None] * (b - a)[None]) @ T_tool)[:, :3, 3]
+    h = tips @ n - d
+    i = int(np.argmin(h))
+    if h[i] < margin_mm:
+        where = "where the nozzle is now" if i == 0 else f"{100 * f[i]:.0f} % along the joint move"
+        raise Refused("unsafe_approach", f"the approach to layer {from_layer} would take the nozzle tip "
+                                         f"{h[i]:.1f} mm from the top of the part printed so far ({where}; at least "
+                                         f"{margin_mm:g} mm needed): jog the robot above the part and resume")
+    return float(h[i])
 
 
 def verify_program(prog: UrProgram, cal: Ur5Calibration, q_now: np.ndarray, max_speed_m_s: float,

@@ -77,3 +77,38 @@ def test_other_calibration_or_speed_is_refused(plan):
     with pytest.raises(Refused) as e:
         verify_program(p, cal, np.array(cal.q_start), 0.001)
     assert e.value.code == "speed_limit"
+
+
+def _joints_at(p, cal, i):
+    from machine_agent.verify import check_reach
+    return check_reach(p, cal, np.array(cal.q_start), 0)[i]
+
+
+def test_the_approach_from_the_start_pose_and_after_a_fault_is_accepted(plan):
+    from machine_agent.verify import check_approach, check_reach, plan_lift_joints
+    p = load_program(plan)
+    cal = Ur5Calibration()
+    q = check_reach(p, cal, np.array(cal.q_start), 0)
+    assert check_approach(p, cal, np.array(cal.q_start), q[0], 0) > 1.0          # a fresh start
+    k = int(p.layers[len(p.layers) // 2])
+    i = int(np.flatnonzero((p.layer == k) & (p.kind == 0))[3])                    # stopped mid-layer k
+    _pose, q_lift = plan_lift_joints(cal, q[i], 20.0)
+    q_k = check_reach(p, cal, q_lift, k)
+    assert check_approach(p, cal, q_lift, q_k[0], k) > 1.0                        # resume at layer k
+
+
+def test_an_approach_through_the_printed_part_is_refused_before_motion(plan):
+    """The nozzle rests at layer 0 (jogged there, say) and the job resumes at its last layer:
+    without a retract, the joint move would start inside the part printed so far."""
+    from machine_agent.verify import check_approach, check_reach, printed_top_plane
+    p = load_program(plan)
+    cal = Ur5Calibration()
+    last = int(p.layers[-1])
+    i0 = int(np.flatnonzero((p.layer == 0) & (p.kind == 0))[0])
+    q0 = _joints_at(p, cal, i0)
+    q_last = check_reach(p, cal, q0, last)
+    n, d = printed_top_plane(p, cal, last)
+    assert p.tcp[i0, :3] @ n < d - 1.0                                            # layer 0 lies below it
+    with pytest.raises(Refused, match="jog the robot above the part") as ei:
+        check_approach(p, cal, q0, q_last[0], last)
+    assert ei.value.code == "unsafe_approach"
