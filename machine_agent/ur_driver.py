@@ -56,6 +56,7 @@ from __future__ import annotations
 
 import ctypes
 import faulthandler
+import logging
 import math
 import socket
 import struct
@@ -98,6 +99,8 @@ RTDE_PORT = 30004
 
 #: ur_rtde objects of abandoned sessions, kept alive on purpose (see the module doc)
 _LEAKED: list[Any] = []
+
+log = logging.getLogger(__name__)
 
 
 def _leak(*objs) -> None:
@@ -353,15 +356,29 @@ class UrRtdeDriver(RobotDriver):
         if io is None or not (on or analog):
             return
 
+        failed: list[str] = []
+
+        def attempt(what: str, fn: Callable[[], Any]) -> None:
+            try:
+                ok = fn()
+            except Exception as exc:  # noqa: BLE001 - best effort; reported below
+                failed.append(f"{what}: {exc}")
+                return
+            if ok is False:
+                failed.append(f"{what} returned False")
+
         def off() -> None:
             for pin in on:
-                _ignore_errors(lambda pin=pin: io.setStandardDigitalOut(pin, False))
+                attempt(f"digital output {pin} off", lambda pin=pin: io.setStandardDigitalOut(pin, False))
             for pin in analog:
                 setter = io.setAnalogOutputVoltage if self.analog_mode == "voltage" else io.setAnalogOutputCurrent
-                _ignore_errors(lambda pin=pin, setter=setter: setter(pin, 0.0))
-        if self._run_thread(off, 2.0):
+                attempt(f"analog output {pin} to 0", lambda pin=pin, setter=setter: setter(pin, 0.0))
+        if self._run_thread(off, 2.0) and not failed:
             self._digital_on.clear()
             self._analog_on.clear()
+        else:
+            log.error("switching the outputs off while giving up the robot session failed (%s): check the "
+                      "extruder on the robot", "; ".join(failed) or "no answer within 2 s")
 
     def _abandon(self) -> None:
         """Give up the session without touching ur_rtde (its threads may be stuck): leak it."""
