@@ -28,7 +28,7 @@ ALLOWED = {
     JobState.running: {JobState.succeeded, JobState.failed, JobState.cancelled, JobState.queued},
     JobState.succeeded: {JobState.released},
     JobState.released: {JobState.succeeded, JobState.printing, JobState.cancelled},
-    JobState.printing: {JobState.done, JobState.aborted, JobState.interrupted},
+    JobState.printing: {JobState.done, JobState.aborted, JobState.interrupted, JobState.cancelled},
     JobState.interrupted: {JobState.released, JobState.cancelled, JobState.done},   # done: a late end report
     JobState.aborted: {JobState.released, JobState.cancelled},
     JobState.done: set(),

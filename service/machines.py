@@ -60,12 +60,18 @@ def heartbeat(s: Session, m: Machine, state: str, job_id: str | None, layer: int
     return m
 
 
-def claim_next(s: Session, m: Machine, lease_s: float = PRINT_LEASE_S) -> tuple[Job, str] | None:
-    """The oldest job released to this machine or its pool, claimed atomically (or None)."""
+def claim_next(s: Session, m: Machine, lease_s: float = PRINT_LEASE_S,
+               plate_confirm: bool = True) -> tuple[Job, str] | None:
+    """The oldest job released to this machine or its pool, claimed atomically (or None).
+
+    With ``plate_confirm``, a machine whose plate may still hold a part (``plate_job_id``) only
+    takes that same job again (its resume); any other waits for an operator's "plate cleared"."""
     targets = [f"machine:{m.id}"] + ([f"pool:{m.pool}"] if m.pool else [])
     now = utcnow()
-    cands = list(s.scalars(select(Job.id).where(Job.state == JobState.released.value, Job.released_to.in_(targets))
-                           .order_by(Job.released_at, Job.id).limit(5)))
+    q = select(Job.id).where(Job.state == JobState.released.value, Job.released_to.in_(targets))
+    if plate_confirm and m.plate_job_id is not None:
+        q = q.where(Job.id == m.plate_job_id)
+    cands = list(s.scalars(q.order_by(Job.released_at, Job.id).limit(5)))
     for jid in cands:
         token = secrets.token_hex(8)
         res = s.execute(update(Job).where(Job.id == jid, Job.state == JobState.released.value)
@@ -80,6 +86,8 @@ def claim_next(s: Session, m: Machine, lease_s: float = PRINT_LEASE_S) -> tuple[
             _event(s, job, JobState.released.value, JobState.printing.value, f"machine:{m.id}",
                    f"claimed; starting at layer {job.resume_from}")
             m.state, m.job_id, m.layer, m.last_seen = "printing", jid, job.resume_from, now
+            if plate_confirm:
+                m.plate_job_id = jid
             return job, token
     return None
 
@@ -186,15 +194,32 @@ def finish(s: Session, job_id: str, token: str, machine_id: str, outcome: JobSta
         raise Conflict(f"done after {job.layers_done} of {total} layers", code="incomplete")
     what = {JobState.done: "printed", JobState.aborted: f"aborted: {reason}",
             JobState.interrupted: f"interrupted: {reason}"}[outcome]
+    if outcome == JobState.aborted and job.print_command == "cancel":
+        # the robot stopped for the operator's cancel: the job ends there (a fault that happened
+        # to meet a pending cancel ends the same way: the operator did not want the rest)
+        outcome, what = JobState.cancelled, f"cancelled by the operator; the robot stopped ({reason})"
     transition(s, job, outcome, f"machine:{machine_id}", f"{what} (layers done {job.layers_done})",
                print_token=None, print_lease_until=None, print_command=None,
                resume_from=job.layers_done, print_detail={**(detail or {}), "reason": reason,
                                                           "layers_done": job.layers_done})
     m = s.get(Machine, machine_id)
     if m is not None:
-        m.state = "idle" if outcome == JobState.done else ("fault" if outcome == JobState.aborted else "idle")
+        m.state = "fault" if outcome == JobState.aborted else "idle"
         m.job_id, m.last_seen = None, utcnow()
     return job
+
+
+def plate_cleared(s: Session, m: Machine, actor: str) -> Machine:
+    """An operator confirms the machine's plate is clear (the last part removed)."""
+    if m.plate_job_id is not None:
+        job = s.get(Job, m.plate_job_id)
+        if job is not None and job.state == JobState.printing.value and job.machine_id == m.id:
+            raise Conflict(f"machine {m.id} is printing job {job.id}: its plate is not clear",
+                           code="machine_printing", job_id=job.id)
+        if job is not None:
+            note_request(s, job, actor, f"plate of machine {m.id} confirmed clear")
+    m.plate_job_id = None
+    return m
 
 
 def command(s: Session, job: Job, cmd: str, actor: str) -> Job:

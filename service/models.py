@@ -164,6 +164,9 @@ class Machine(Base):
     state: Mapped[str] = mapped_column(String(16), default="idle")   # idle, printing, paused, fault, offline
     job_id: Mapped[str | None] = mapped_column(String(32), default=None)
     layer: Mapped[int | None] = mapped_column(Integer, default=None)
+    #: the job whose part may still be on the plate (set when the machine claims a job; an
+    #: operator's "plate cleared" resets it): no other job is claimed meanwhile
+    plate_job_id: Mapped[str | None] = mapped_column(String(32), default=None)
     info: Mapped[dict[str, Any]] = mapped_column(JSON, default=dict)
     registered_at: Mapped[datetime] = mapped_column(default=utcnow)
     last_seen: Mapped[datetime] = mapped_column(default=utcnow)

@@ -167,14 +167,16 @@ class MachinePublic(BaseModel):
     state: str = Field(description="idle, printing, paused, fault, offline (as the agent reports)")
     job_id: str | None
     layer: int | None
+    plate_job_id: str | None = Field(None, description="the job whose part may still be on the plate: the machine "
+                                                       "takes no other job until an operator confirms the plate clear")
     info: dict[str, Any]
     registered_at: datetime
     last_seen: datetime
 
     @classmethod
     def of(cls, m) -> MachinePublic:
-        return cls(id=m.id, pool=m.pool, state=m.state, job_id=m.job_id, layer=m.layer, info=m.info or {},
-                   registered_at=m.registered_at, last_seen=m.last_seen)
+        return cls(id=m.id, pool=m.pool, state=m.state, job_id=m.job_id, layer=m.layer, plate_job_id=m.plate_job_id,
+                   info=m.info or {}, registered_at=m.registered_at, last_seen=m.last_seen)
 
 
 class MachineHeartbeat(BaseModel):

@@ -52,6 +52,8 @@ class Settings(BaseSettings):
     plan_hard_time_limit: int = Field(3900, gt=0, description="the worker child is killed after this")
     visibility_timeout: int = Field(4 * 3600, gt=0, description="Redis broker: unacked messages return after this")
     lease_seconds: float = Field(30.0, gt=0, description="a running job's lease; renewed by its worker")
+    plate_confirm: bool = Field(True, description="a machine takes a new job only after an operator has confirmed its "
+                                                  "plate clear of the last job's part (POST /v1/machines/{id}/plate-cleared)")
     max_attempts: int = Field(3, ge=1, description="runs of one job (worker deaths included) before it fails")
     reconcile_seconds: float = Field(10.0, gt=0, description="period of the reconciler")
     requeue_after: float = Field(60.0, gt=0, description="re-send a queued job's message after this long unclaimed")

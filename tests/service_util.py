@@ -84,6 +84,8 @@ def service_env(data_dir: Path, **over) -> dict[str, str]:
         "HOLLOWPRINT_REQUEUE_AFTER": "4",
         "HOLLOWPRINT_PROGRESS_MIN_INTERVAL": "0.1",
         "HOLLOWPRINT_SSE_POLL_SECONDS": "0.1",
+        # the tests run many jobs on one machine id; the plate confirmation has its own tests
+        "HOLLOWPRINT_PLATE_CONFIRM": "false",
         "PYTHONUNBUFFERED": "1",
     })
     env.update({f"HOLLOWPRINT_{k.upper()}": str(v) for k, v in over.items()})

@@ -14,7 +14,7 @@ from test_ur_driver import fake  # noqa: F401  (fixture: the fake controller und
 from machine_agent.agent import Agent
 from machine_agent.config import AgentConfig
 from machine_agent.extruder import UrIoExtruder
-from machine_agent.motion import PrintLoop, layer_motions
+from machine_agent.motion import MIN_SEG_MM, PrintLoop, layer_motions
 from machine_agent.ur_driver import UrRtdeDriver
 
 pytestmark = pytest.mark.slow
@@ -82,6 +82,24 @@ def test_a_job_printed_on_the_fake_controller(svc, fake, tmp_path):  # noqa: F81
         printed = "".join({"rate": "r", "path": "p", "on": "1", "end": "e", "off": "0"}[x] for x in seq)
         # (motions run 200× fast here, so a loop may end before its enable arrives: "e1")
         assert re.fullmatch(r"(?:pe)*(?:rp(?:1e|e1)0(?:pe)*)+", printed), printed[:200]
+        # the filament each segment received, from what the controller was sent: the loop's
+        # analog rate R (mm/s) times the segment's duration L_i / v_i at the speed the
+        # controller got, against the plan's E per segment
+        loop_paths = [ev[i + 1] for i, x in enumerate(seq) if x == "rate"]
+        loop_rates = [e["value"] * 12.0 for e in ev if e["event"] == "command" and e["cmd"] == "setAnalogOutputVoltage"]
+        assert len(loop_paths) == len(loops) == len(loop_rates)
+        fed, planned = [], []
+        for m, cmd, rate in zip(loops, loop_paths, loop_rates):
+            wps = cmd["waypoints"]
+            assert len(wps) == len(m.poses)
+            pts = prog.tcp[m.first - 1:m.first + len(wps), :3]                       # mm, as sent (checked above)
+            L = np.maximum(np.linalg.norm(np.diff(pts, axis=0), axis=1), MIN_SEG_MM)
+            v = np.array([w["speed"] for w in wps]) * 1000.0                          # mm/s, as the controller got it
+            fed.append(rate * L / v)
+            planned.append(prog.e[m.first:m.first + len(wps)])
+        fed, planned = np.concatenate(fed), np.concatenate(planned)
+        np.testing.assert_allclose(fed, planned, rtol=2e-5)         # 6 significant digits of speed and rate
+        assert fed.sum() == pytest.approx(prog.e[prog.kind == 0].sum(), rel=1e-5)
     finally:
         agent.close()
 

@@ -186,6 +186,41 @@ def test_a_tampered_program_is_refused_before_motion(svc, tmp_path):
     assert job(svc, jid)["state"] == "aborted"
 
 
+def _schema_v2(doc):
+    doc["schema"] = "hollowprint.ur5_program/2"
+
+
+def _far_waypoint(doc):
+    doc["waypoints"]["tcp"][len(doc["waypoints"]["tcp"]) // 2][0] += 2000.0      # mm: out of the arm's reach
+
+
+@pytest.mark.parametrize("edit,reason", [(_schema_v2, "ProgramRejected"), (_far_waypoint, "unreachable")],
+                         ids=["wrong_schema_version", "unreachable_waypoint"])
+def test_a_program_the_robot_cannot_execute_is_refused_before_motion(svc, tmp_path, edit, reason):
+    """The service serves a program whose checksum matches (it was planned so) but that this
+    agent must not run: refused after the download, with nothing moved and the job aborted."""
+    import json
+    jid, _n = planned_and_released(svc, machine="sim-8")
+    drv = sim()
+    agent = make_agent(svc, tmp_path, drv, machine="sim-8")
+    real = agent.client.download
+
+    def served(art, dest):
+        path = real(art, dest)
+        assert str(path).endswith(".json"), path
+        doc = json.loads(path.read_text())
+        edit(doc)
+        path.write_text(json.dumps(doc))
+        return path
+    agent.client.download = served
+    out = agent.run_once()
+    assert out.status == "aborted" and out.reason == reason, out
+    assert not [c for c in drv.calls if c["method"] in SimDriver.MOVES]
+    j = job(svc, jid)
+    assert j["state"] == "aborted" and j["print_detail"]["refused_before_motion"] is True
+    assert reason in j["print_detail"]["reason"]
+
+
 def test_the_journal_refuses_a_resume_into_executed_layers(svc, tmp_path):
     """Even if the service asked for it (another robot's record), this robot's journal refuses."""
     jid, _n = planned_and_released(svc, machine="sim-5")
@@ -238,6 +273,32 @@ def test_operator_pause_holds_at_a_layer_boundary_and_resume_continues(svc, tmp_
     assert box["out"].status == "done" and box["out"].layers_done == n
     assert agent.journal.times_done(jid) == {k: 1 for k in range(n)}
     assert job(svc, jid)["state"] == "done"
+
+
+def test_an_operator_cancel_stops_the_robot_and_ends_the_job(svc, tmp_path):
+    """cancel while printing → the agent stops at the next motion with the extruder off, moves
+    nothing after, and the job ends ``cancelled`` (final: it cannot be resumed)."""
+    jid, n = planned_and_released(svc, machine="sim-9")
+    drv = _SlowSim(0.05, q0=Ur5Calibration().q_start)
+    agent = make_agent(svc, tmp_path, drv, machine="sim-9")
+    real = agent.client.progress
+
+    def progress(job_id, token, layers_done, detail=None):
+        if layers_done == 2:
+            with client(svc, "operator") as c:
+                assert c.post(f"/v1/jobs/{jid}/cancel").status_code == 202
+        return real(job_id, token, layers_done, detail)
+    agent.client.progress = progress
+    out = agent.run_once()
+    assert out.status == "aborted" and out.reason == "cancelled" and 2 <= out.layers_done < n, out
+    moves = [i for i, c in enumerate(drv.calls) if c["method"] in SimDriver.MOVES]
+    assert drv.calls[-1]["method"] == "stop" and moves[-1] < len(drv.calls) - 1
+    assert not agent.extruder.on and agent.extruder.commands[-1][1] == "stop"
+    j = job(svc, jid)
+    assert j["state"] == "cancelled" and j["layers_done"] == out.layers_done
+    with client(svc, "operator") as c:
+        assert c.post(f"/v1/jobs/{jid}/resume", json={}).status_code == 409
+    assert agent.run_once() is None
 
 
 def test_two_agents_racing_for_a_pool_job_exactly_one_prints_it(svc, tmp_path):

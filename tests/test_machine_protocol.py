@@ -33,7 +33,7 @@ def _world(settings, tmp):
 @pytest.fixture(scope="module")
 def w(tmp_path_factory):
     d = tmp_path_factory.mktemp("machines")
-    settings = Settings(data_dir=d)
+    settings = Settings(data_dir=d, plate_confirm=False)          # many jobs per machine here
     client, keys = _world(settings, d)
     mesh = tiny_column(d / "tiny.stl")
     yield {"c": client, "k": keys, "s": settings, "mesh": mesh}
@@ -132,8 +132,9 @@ def test_operator_cancel_reaches_the_agent(w, machines):
     r = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "aborted", "reason": "cancelled by operator",
                                               "layers_done": 4, "detail": {"segment": 17}}, headers=H(w, "m3"))
     job = r.json()
-    assert job["state"] == "aborted" and job["print_detail"]["segment"] == 17
-    assert job["print_detail"]["reason"] == "cancelled by operator"
+    assert job["state"] == "cancelled" and job["print_detail"]["segment"] == 17     # final: no resume
+    assert job["print_detail"]["reason"] == "cancelled by operator" and job["layers_done"] == 4
+    assert c.post(f"/v1/jobs/{jid}/resume", json={}, headers=H(w, "op")).status_code == 409
 
 
 def test_a_lapsed_lease_goes_to_the_operator_not_to_another_robot(w, machines):
@@ -263,3 +264,52 @@ def test_agents_racing_for_one_job_exactly_one_wins(tmp_path, db):
     finally:
         if ctx:
             ctx.__exit__(None, None, None)
+
+
+def test_a_machine_takes_a_new_job_only_after_its_plate_is_confirmed_clear(tmp_path):
+    """The default: a finished part stays on the plate, so the machine's next claim gets only a
+    resume of that job; another job waits (204) until an operator confirms the plate clear."""
+    settings = Settings(data_dir=tmp_path)
+    assert settings.plate_confirm
+    client, keys = _world(settings, tmp_path)
+    w = {"c": client, "k": keys, "s": settings, "mesh": tiny_column(tmp_path / "tiny.stl")}
+    c = client
+    try:
+        register(w, "m1", "ur5-p")
+        first, second = planned_job(w), planned_job(w)
+        release(w, first, machine="ur5-p")
+        release(w, second, machine="ur5-p")
+        cl = claim(w, "m1", "ur5-p").json()
+        assert cl["job"]["id"] == first
+        body = {"machine_id": "ur5-p", "token": cl["token"]}
+        ms = c.get("/v1/machines", headers=H(w, "op")).json()
+        assert [m["plate_job_id"] for m in ms if m["id"] == "ur5-p"] == [first]
+        r = c.post("/v1/machines/ur5-p/plate-cleared", headers=H(w, "op"))
+        assert r.status_code == 409 and r.json()["error"]["code"] == "machine_printing"
+        r = c.post(f"/v1/jobs/{first}/finish", json={**body, "outcome": "interrupted", "layers_done": 2,
+                                                    "reason": "test"}, headers=H(w, "m1"))
+        assert r.status_code == 200
+        assert claim(w, "m1", "ur5-p").status_code == 204                # the second job waits for the plate
+        assert c.post(f"/v1/jobs/{first}/resume", json={}, headers=H(w, "op")).status_code == 200
+        cl = claim(w, "m1", "ur5-p").json()                              # the same part: no confirmation
+        assert cl["job"]["id"] == first and cl["resume_from"] == 2
+        n = cl["job"]["summary"]["layers"]
+        r = c.post(f"/v1/jobs/{first}/finish", json={"machine_id": "ur5-p", "token": cl["token"], "outcome": "done",
+                                                    "layers_done": n}, headers=H(w, "m1"))
+        assert r.json()["state"] == "done"
+        assert claim(w, "m1", "ur5-p").status_code == 204
+        for who in ("sub", "m1"):
+            assert c.post("/v1/machines/ur5-p/plate-cleared", headers=H(w, who)).status_code == 403
+        assert c.post("/v1/machines/nope/plate-cleared", headers=H(w, "op")).status_code == 404
+        r = c.post("/v1/machines/ur5-p/plate-cleared", headers=H(w, "op"))
+        assert r.status_code == 200 and r.json()["plate_job_id"] is None
+        from sqlalchemy import select
+
+        from service.models import JobEvent
+        with session_scope(settings.database_url) as s:
+            notes = list(s.scalars(select(JobEvent.detail).where(JobEvent.job_id == first)))
+        assert any("confirmed clear" in (d or "") for d in notes), notes
+        cl = claim(w, "m1", "ur5-p").json()
+        assert cl["job"]["id"] == second
+    finally:
+        client.__exit__(None, None, None)

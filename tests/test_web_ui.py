@@ -36,7 +36,7 @@ EXAMPLE = ROOT / "planner" / "data" / "example_column.stl"
 @pytest.fixture(scope="module")
 def svc(tmp_path_factory):
     d = tmp_path_factory.mktemp("webui")
-    env = service_env(d / "data")
+    env = service_env(d / "data", plate_confirm="true")          # the default: the machines page shows the plate
     keys = {r: create_key(env, r, f"{r}-ui") for r in ("submitter", "operator", "machine")}
     api, url = start_api(env, d / "api.log", worker=True)
     yield {"url": url, "keys": keys, "dir": d, "api": api}
@@ -224,6 +224,14 @@ def test_an_operator_sees_actions_and_the_machines(page, svc):
     expect(page.locator(".job-head .badge")).to_have_text("released")
     with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['operator']}"}) as c:
         assert c.get(f"/v1/jobs/{job_id}").json()["state"] == "released"
+    # the part printed so far is on ur5-ui's plate: the operator confirms it removed
+    page.locator("#nav").get_by_role("link", name="Machines").click()
+    cell = page.locator('tr[data-machine="ur5-ui"] td.plate')
+    expect(cell).to_contain_text(job_id)
+    cell.get_by_role("button", name="Confirm the plate of ur5-ui clear").click()
+    expect(cell).to_have_text("clear")
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['operator']}"}) as c:
+        assert [m["plate_job_id"] for m in c.get("/v1/machines").json() if m["id"] == "ur5-ui"] == [None]
 
 
 def test_the_job_list_is_live(page, svc):

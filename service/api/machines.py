@@ -8,6 +8,7 @@ from .. import jobs as crud
 from .. import machines as mx
 from ..auth import require
 from ..db import session_scope
+from ..errors import NotFound
 from ..models import Job, JobState, Machine, Role
 from ..schemas import (
     Claim,
@@ -69,11 +70,25 @@ def claim_job(ctx: Ctx, caller: Caller, machine_id: str, response: Response):
     require(caller, Role.machine)
     with session_scope(ctx.db) as s:
         m = mx.get_own(s, caller.key_id, machine_id, admin=caller.role == Role.admin)
-        got = mx.claim_next(s, m)
+        got = mx.claim_next(s, m, plate_confirm=ctx.settings.plate_confirm)
         if got is None:
             return Response(status_code=204)
         job, token = got
         return Claim(job=_detail(s, job), token=token, lease_seconds=mx.PRINT_LEASE_S, resume_from=job.resume_from)
+
+
+@router.post("/machines/{machine_id}/plate-cleared", response_model=MachinePublic, responses=E,
+             summary="Confirm the machine's plate clear (operators): it may take a new job")
+def machine_plate_cleared(ctx: Ctx, caller: Caller, machine_id: str) -> MachinePublic:
+    """After a print (done, aborted, cancelled or interrupted) the part stays on the plate and
+    the machine takes no other job until an operator has removed it and confirmed here (a
+    resume of that same job needs no confirmation). 409 while the machine prints."""
+    require(caller, Role.operator)
+    with session_scope(ctx.db) as s:
+        m = s.get(Machine, machine_id)
+        if m is None:
+            raise NotFound(f"no machine {machine_id[:64]!r}", code="machine_not_found")
+        return MachinePublic.of(mx.plate_cleared(s, m, caller.key_id))
 
 
 def _job_for_machine(s, caller, job_id: str, machine_id: str) -> Job:

@@ -607,15 +607,36 @@ async function machinesPage(signal) {
   const tbody = h("tbody", { id: "machines-body" });
   main.replaceChildren(h("section", { class: "card" }, h("h1", {}, "Machines"),
     h("table", { class: "machines", "aria-label": "Machines" },
-      h("thead", {}, h("tr", {}, ["Machine", "Pool", "State", "Job", "Layer", "Last seen"].map((c) => h("th", { scope: "col" }, c)))),
-      tbody)));
+      h("thead", {}, h("tr", {}, ["Machine", "Pool", "State", "Job", "Layer", "Plate", "Last seen"].map((c) => h("th", { scope: "col" }, c)))),
+      tbody),
+    h("p", { class: "hint" }, "A machine takes a new job only once its plate is confirmed clear of the last part."),
+    h("div", { class: "error", role: "alert", id: "machines-error" })));
+  const isOp = OPERATOR.has(session.role);
+  // the plate: clear, or the job whose part may still be on it (operators confirm it removed)
+  const plate = (m) => {
+    if (!m.plate_job_id) return "clear";
+    const link = h("a", { href: `#/jobs/${m.plate_job_id}` }, m.plate_job_id);
+    if (!isOp || (m.job_id === m.plate_job_id && m.state === "printing")) return h("span", {}, "part of ", link);
+    return h("span", {}, "part of ", link, " ", h("button", { type: "button", class: "small", "data-plate": m.id,
+      "aria-label": `Confirm the plate of ${m.id} clear`, onclick: async (ev) => {
+        ev.target.disabled = true;
+        const box = document.getElementById("machines-error");
+        try {
+          await api(`/v1/machines/${encodeURIComponent(m.id)}/plate-cleared`, { method: "POST" });
+          box.textContent = "";
+        } catch (e) {
+          box.textContent = e.message;
+        }
+        await load().catch(() => {});
+      } }, "Plate cleared"));
+  };
   const load = async () => {
     const list = await api("/v1/machines", { signal });
     tbody.replaceChildren(...list.map((m) => h("tr", { "data-machine": m.id },
       h("td", {}, m.id), h("td", {}, m.pool ?? "–"), h("td", {}, stateBadge(m.state)),
       h("td", {}, m.job_id ? h("a", { href: `#/jobs/${m.job_id}` }, m.job_id) : "–"),
-      h("td", {}, m.layer ?? "–"), h("td", {}, fmtDate(m.last_seen)))));
-    if (!list.length) tbody.append(h("tr", {}, h("td", { colspan: "6" }, "No machine has registered yet.")));
+      h("td", {}, m.layer ?? "–"), h("td", { class: "plate" }, plate(m)), h("td", {}, fmtDate(m.last_seen)))));
+    if (!list.length) tbody.append(h("tr", {}, h("td", { colspan: "7" }, "No machine has registered yet.")));
   };
   await load();
   const timer = setInterval(() => load().catch(() => {}), 3000);
