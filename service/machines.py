@@ -210,12 +210,19 @@ def finish(s: Session, job_id: str, token: str, machine_id: str, outcome: JobSta
 
 
 def plate_cleared(s: Session, m: Machine, actor: str) -> Machine:
-    """An operator confirms the machine's plate is clear (the last part removed)."""
+    """An operator confirms the machine's plate is clear (the last part removed). Refused while
+    the plate's job may still continue on it (printing, or released / interrupted / aborted: a
+    resume would print its next layer onto an empty plate): cancel that job first."""
     if m.plate_job_id is not None:
         job = s.get(Job, m.plate_job_id)
         if job is not None and job.state == JobState.printing.value and job.machine_id == m.id:
             raise Conflict(f"machine {m.id} is printing job {job.id}: its plate is not clear",
                            code="machine_printing", job_id=job.id)
+        if job is not None and job.state in (JobState.released.value, JobState.interrupted.value,
+                                             JobState.aborted.value):
+            raise Conflict(f"job {job.id} on the plate of machine {m.id} is {job.state} and could still be resumed "
+                           "there: cancel it first (or resume it)", code="plate_job_resumable", job_id=job.id,
+                           state=job.state)
         if job is not None:
             note_request(s, job, actor, f"plate of machine {m.id} confirmed clear")
     m.plate_job_id = None

@@ -290,6 +290,8 @@ def test_a_machine_takes_a_new_job_only_after_its_plate_is_confirmed_clear(tmp_p
                                                     "reason": "test"}, headers=H(w, "m1"))
         assert r.status_code == 200
         assert claim(w, "m1", "ur5-p").status_code == 204                # the second job waits for the plate
+        r = c.post("/v1/machines/ur5-p/plate-cleared", headers=H(w, "op"))   # its part may still continue
+        assert r.status_code == 409 and r.json()["error"]["code"] == "plate_job_resumable"
         assert c.post(f"/v1/jobs/{first}/resume", json={}, headers=H(w, "op")).status_code == 200
         cl = claim(w, "m1", "ur5-p").json()                              # the same part: no confirmation
         assert cl["job"]["id"] == first and cl["resume_from"] == 2

@@ -224,12 +224,19 @@ def test_an_operator_sees_actions_and_the_machines(page, svc):
     expect(page.locator(".job-head .badge")).to_have_text("released")
     with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['operator']}"}) as c:
         assert c.get(f"/v1/jobs/{job_id}").json()["state"] == "released"
-    # the part printed so far is on ur5-ui's plate: the operator confirms it removed
+    # the part printed so far is on ur5-ui's plate: not clearable while the job may continue
+    # there; once the operator has cancelled it, the plate is confirmed clear from the page
     page.locator("#nav").get_by_role("link", name="Machines").click()
     cell = page.locator('tr[data-machine="ur5-ui"] td.plate')
     expect(cell).to_contain_text(job_id)
+    button = cell.get_by_role("button", name="Confirm the plate of ur5-ui clear")
+    button.click()
+    expect(page.locator("#machines-error")).to_contain_text("cancel it first")
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['operator']}"}) as c:
+        assert c.post(f"/v1/jobs/{job_id}/cancel").json()["state"] == "cancelled"
     cell.get_by_role("button", name="Confirm the plate of ur5-ui clear").click()
     expect(cell).to_have_text("clear")
+    expect(page.locator("#machines-error")).to_have_text("")
     with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['operator']}"}) as c:
         assert [m["plate_job_id"] for m in c.get("/v1/machines").json() if m["id"] == "ur5-ui"] == [None]
 
