@@ -81,6 +81,7 @@ class Executor:
         layers = [int(k) for k in prog.layers if k >= from_layer]
         done = from_layer
         where = {"layer": from_layer, "motion": -1}
+        current = None                              # the motion under way (to locate a fault)
         try:
             st = self.driver.status()
             if not st.ok_to_move:
@@ -99,6 +100,7 @@ class Executor:
                 self.journal.append(job_id, "layer_started", k, token=token)
                 for i, mot in enumerate(layer_motions(prog, k, m.max_speed)):
                     where["motion"] = i
+                    current = mot
                     self._check()
                     if isinstance(mot, Travel) and len(mot.poses) == 1:
                         self.driver.move_l(mot.poses[0], min(mot.speed, m.max_speed), m.acceleration)
@@ -124,8 +126,9 @@ class Executor:
             return Outcome("aborted", done, s.reason, dict(where))
         except DriverError as exc:
             self._stop_everything()
+            where.update(self._locate(prog, current))
             self.journal.append(job_id, "aborted", where["layer"], token=token, reason=exc.kind,
-                                message=str(exc), motion=where["motion"])
+                                message=str(exc), motion=where["motion"], segment=where.get("segment"))
             log.error("job %s aborted at layer %s motion %s: %s (%s)", job_id, where["layer"], where["motion"],
                       exc.kind, exc)
             return Outcome("aborted", done, exc.kind, {**where, "message": str(exc)})
@@ -135,6 +138,28 @@ class Executor:
                                 message=repr(exc), motion=where["motion"])
             log.exception("job %s aborted by an agent error", job_id)
             return Outcome("aborted", done, "agent_error", {**where, "message": repr(exc)})
+
+    def _locate(self, prog: UrProgram, mot) -> dict:
+        """Where the robot stopped within the motion under way: the program's waypoint index
+        ``segment`` of the segment (previous waypoint → it) nearest the TCP, and the TCP (mm,
+        base frame). Best effort: empty when the robot cannot be read (a lost link)."""
+        if mot is None:
+            return {}
+        try:
+            tcp = np.asarray(self.driver.tcp_pose(), float)[:3] * 1000.0
+        except Exception:                              # noqa: BLE001 - the link may be gone
+            return {}
+        first = int(mot.first)
+        pts = prog.tcp[max(first - 1, 0):first + len(mot.poses), :3]
+        if len(pts) < 2:
+            return {"segment": first, "tcp_mm": np.round(tcp, 3).tolist()}
+        a, b = pts[:-1], pts[1:]
+        ab = b - a
+        t = np.clip(np.einsum("ij,ij->i", tcp - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-18), 0.0, 1.0)
+        dist = np.linalg.norm(a + t[:, None] * ab - tcp, axis=1)
+        j = int(np.argmin(dist))
+        return {"segment": max(first - 1, 0) + j + 1, "off_path_mm": round(float(dist[j]), 3),
+                "tcp_mm": np.round(tcp, 3).tolist()}
 
     def _check(self) -> None:
         c = self.controls

@@ -217,6 +217,9 @@ def test_a_fault_mid_print_aborts_with_its_reason_and_nothing_moves_after(svc, f
         d = j["print_detail"]
         assert d["reason"] in reasons, d
         assert 2 <= d["layer"] < n and d["layer"] >= j["layers_done"] and d["motion"] >= 0, d
+        if fault == "protective_stop":                   # the robot can be read: where it stopped
+            prog = program_of(svc, jid, tmp_path)
+            assert prog.layer[d["segment"]] == d["layer"] and d["off_path_mm"] < 1.0, d
         st = Journal(tmp_path / "journal.db").state(jid)
         assert st.layers_done == j["layers_done"]
         time.sleep(2.0)

@@ -142,6 +142,10 @@ def test_a_protective_stop_aborts_at_its_layer_and_nothing_moves_after(svc, tmp_
     failed = [i for i in moves if drv.calls[i]["result"] != "ok"]
     assert failed and failed[0] == moves[-1]                             # no motion after the fault
     assert not agent.extruder.on
+    # where it stopped: the program's waypoint whose segment holds the TCP, in the right layer
+    d, prog = j["print_detail"], program_of(svc, jid, tmp_path)
+    assert prog.layer[d["segment"]] == d["layer"] and d["off_path_mm"] < 1e-6, d
+    np.testing.assert_allclose(d["tcp_mm"], drv.tcp_pose()[:3] * 1000.0, atol=1e-3)
 
 
 def test_a_crash_is_reported_interrupted_and_resumes_without_repeating(svc, tmp_path):
