@@ -106,6 +106,9 @@ def _held(s: Session, job_id: str, token: str, machine_id: str) -> Job:
 def renew(s: Session, job_id: str, token: str, machine_id: str, lease_s: float = PRINT_LEASE_S) -> Job:
     job = _held(s, job_id, token, machine_id)
     job.print_lease_until = utcnow() + timedelta(seconds=lease_s)
+    m = s.get(Machine, machine_id)
+    if m is not None:
+        m.last_seen = utcnow()
     return job
 
 
@@ -270,6 +273,9 @@ def lapse_leases(s: Session, now: datetime | None = None) -> list[str]:
                    print_token=None, print_lease_until=None, resume_from=job.layers_done,
                    print_detail={"reason": "lease lapsed", "layers_done": job.layers_done,
                                  "lapsed_claim": _claim_digest(job.print_token or "")})
+        m = s.get(Machine, job.machine_id) if job.machine_id else None
+        if m is not None and m.job_id == job.id:      # silent: not printing it any more, as far as we know
+            m.state, m.job_id = "offline", None
         out.append(job.id)
     return out
 

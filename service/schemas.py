@@ -1,7 +1,7 @@
 """Pydantic models of the HTTP API (request and response bodies)."""
 from __future__ import annotations
 
-from datetime import datetime
+from datetime import UTC, datetime
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
@@ -161,10 +161,15 @@ class MachineRegister(BaseModel):
     info: dict[str, Any] = Field(default_factory=dict, description="agent version, robot model, ...")
 
 
+#: a machine not heard from (heartbeat, claim, lease renewal or progress) for this long is offline
+OFFLINE_AFTER_S = 60.0
+
+
 class MachinePublic(BaseModel):
     id: str
     pool: str | None
-    state: str = Field(description="idle, printing, paused, fault, offline (as the agent reports)")
+    state: str = Field(description="idle, printing, paused, fault (as the agent reports), or offline: nothing heard "
+                                   f"from the agent for {OFFLINE_AFTER_S:.0f} s, or its print lease lapsed")
     job_id: str | None
     layer: int | None
     plate_job_id: str | None = Field(None, description="the job whose part may still be on the plate: the machine "
@@ -175,8 +180,11 @@ class MachinePublic(BaseModel):
 
     @classmethod
     def of(cls, m) -> MachinePublic:
-        return cls(id=m.id, pool=m.pool, state=m.state, job_id=m.job_id, layer=m.layer, plate_job_id=m.plate_job_id,
-                   info=m.info or {}, registered_at=m.registered_at, last_seen=m.last_seen)
+        seen = m.last_seen if m.last_seen.tzinfo else m.last_seen.replace(tzinfo=UTC)
+        silent = (datetime.now(UTC) - seen).total_seconds() > OFFLINE_AFTER_S
+        return cls(id=m.id, pool=m.pool, state="offline" if silent else m.state, job_id=m.job_id, layer=m.layer,
+                   plate_job_id=m.plate_job_id, info=m.info or {}, registered_at=m.registered_at,
+                   last_seen=m.last_seen)
 
 
 class MachineHeartbeat(BaseModel):

@@ -149,6 +149,8 @@ def test_a_lapsed_lease_goes_to_the_operator_not_to_another_robot(w, machines):
     job = c.get(f"/v1/jobs/{jid}", headers=H(w, "op")).json()
     assert job["state"] == "interrupted" and job["layers_done"] == 5
     assert claim(w, "m2", "ur5-b").status_code == 204                   # the pool's other robot gets nothing
+    ma = [m for m in c.get("/v1/machines", headers=H(w, "op")).json() if m["id"] == "ur5-a"][0]
+    assert ma["state"] == "offline" and ma["job_id"] is None             # not shown printing any more
     r = c.post(f"/v1/jobs/{jid}/progress", json={"machine_id": "ur5-a", "token": tok, "layers_done": 6},
                headers=H(w, "m1"))
     assert r.status_code == 409 and r.json()["error"]["code"] == "lease_lost"     # the old claim is dead
@@ -315,3 +317,19 @@ def test_a_machine_takes_a_new_job_only_after_its_plate_is_confirmed_clear(tmp_p
         assert cl["job"]["id"] == second
     finally:
         client.__exit__(None, None, None)
+
+
+def test_a_silent_machine_is_shown_offline(w, machines):
+    from service.models import Machine
+    c = w["c"]
+    register(w, "m2", "ur5-b", pool="cell")
+    c.post("/v1/machines/ur5-b/heartbeat", json={"state": "idle"}, headers=H(w, "m2"))
+    state = {m["id"]: m["state"] for m in c.get("/v1/machines", headers=H(w, "op")).json()}
+    assert state["ur5-b"] == "idle"
+    with session_scope(w["s"].database_url) as s:
+        s.get(Machine, "ur5-b").last_seen = utcnow() - timedelta(seconds=600)
+    state = {m["id"]: m["state"] for m in c.get("/v1/machines", headers=H(w, "op")).json()}
+    assert state["ur5-b"] == "offline"
+    c.post("/v1/machines/ur5-b/heartbeat", json={"state": "idle"}, headers=H(w, "m2"))
+    state = {m["id"]: m["state"] for m in c.get("/v1/machines", headers=H(w, "op")).json()}
+    assert state["ur5-b"] == "idle"
