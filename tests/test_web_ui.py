@@ -9,6 +9,7 @@ import hashlib
 import io
 import json
 import os
+import re
 import shutil
 from pathlib import Path
 
@@ -103,6 +104,8 @@ def test_upload_watch_progress_open_the_job_view_it_and_download(page, svc, tmp_
     expect(page.locator(".job-head .badge")).to_have_text("succeeded", timeout=240_000)
     expect(page.locator(".job-head [role=progressbar]")).to_have_attribute("aria-valuenow", "100")
     expect(page.locator('[data-figure="Material saved"]')).to_contain_text("%")
+    expect(page.locator('[data-figure="Estimated print time"]')).to_contain_text(re.compile(r"\d"))
+    expect(page.locator('[data-figure="Filament"]')).to_contain_text(re.compile(r"\d+(\.\d+)? m · \d+(\.\d+)? g"))
     expect(page.locator("#viewer-status")).to_have_attribute("data-ready", "1", timeout=60_000)
     page.wait_for_timeout(300)
     colours, frac = non_blank(page.locator("#viewer").screenshot())
@@ -258,6 +261,39 @@ def test_the_job_list_is_live(page, svc):
     expect(row.locator("[role=progressbar]")).to_have_attribute("aria-valuenow", "100")
     page.select_option("#filter-state", "failed")                       # a filter hides it
     expect(page.locator(f'tr[data-job="{jid}"]')).to_have_count(0)
+
+
+def test_the_name_filter_and_cancel_from_the_job_list(page, svc):
+    """Two jobs planned and released elsewhere: the name filter keeps the one that matches; an
+    operator cancels a released job from its row and the row follows (live)."""
+    import httpx
+    from service_util import FAST_PARAMS, tiny_column
+    mesh = tiny_column(svc["dir"] / "two.stl")
+    ids = {}
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['submitter']}"}) as c:
+        for name in ("alpha-bracket", "beta-column"):
+            ids[name] = c.post("/v1/jobs", files={"file": ("two.stl", mesh.read_bytes())},
+                               data={"params": FAST_PARAMS, "name": name}).json()["id"]
+    sign_in(page, svc, "operator")
+    rows = {n: page.locator(f'tr[data-job="{j}"]') for n, j in ids.items()}
+    for r in rows.values():
+        expect(r.locator(".badge")).to_have_text("succeeded", timeout=120_000)
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['operator']}"}) as c:
+        assert c.post(f"/v1/jobs/{ids['beta-column']}/release", json={"pool": "cell-nobody"}).status_code == 200
+    expect(rows["beta-column"].locator(".badge")).to_have_text("released", timeout=10_000)
+    page.fill("#filter-name", "ALPHA")                                  # case-insensitive
+    expect(rows["beta-column"]).to_be_hidden()
+    expect(rows["alpha-bracket"]).to_be_visible()
+    assert "q=ALPHA" in page.url                                        # the filter is in the address
+    page.fill("#filter-name", "beta")
+    expect(rows["alpha-bracket"]).to_be_hidden()
+    expect(rows["beta-column"]).to_be_visible()
+    rows["beta-column"].get_by_role("button", name="Cancel beta-column").click()
+    expect(rows["beta-column"].locator(".badge")).to_have_text("cancelled", timeout=10_000)
+    expect(rows["beta-column"].get_by_role("button", name="Cancel beta-column")).to_have_count(0)
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['operator']}"}) as c:
+        assert c.get(f"/v1/jobs/{ids['beta-column']}").json()["state"] == "cancelled"
+    assert not page.errors, page.errors
 
 
 def test_the_page_is_usable_on_a_tablet_with_the_keyboard(browser, svc):
