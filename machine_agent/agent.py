@@ -174,7 +174,8 @@ class Agent:
             log.error("job %s refused before any motion: %s: %s", jid, code, msg)
             return Outcome("aborted", claim.resume_from, code, {"refused_before_motion": True})
         ex = Executor(self.driver, self.extruder, self.journal, self.cfg,
-                      progress=lambda n, d: self._progress(claim, n, d))
+                      progress=lambda n, d: self._progress(claim, n, d),
+                      paused=lambda held, layer: self._beat("paused" if held else "printing", jid, layer))
         keeper = _LeaseKeeper(self.client, claim, self.cfg.agent.renew_seconds, ex)
         keeper.start()
         try:
@@ -214,6 +215,13 @@ class Agent:
                 continue
             self.journal.append(jid, "reported", out.layers_done, token=token, outcome=out.status)
             return
+
+    def _beat(self, state: str, job_id: str, layer: int) -> None:
+        """A heartbeat that may fail (the lease keeper deals with an unreachable service)."""
+        try:
+            self.client.heartbeat(state, job_id, layer)
+        except ServiceError as exc:
+            log.warning("heartbeat (%s) not sent: %s", state, exc)
 
     def _progress(self, claim: ClaimedJob, layers_done: int, detail: dict) -> str | None:
         try:

@@ -58,9 +58,11 @@ class Controls:
 
 class Executor:
     def __init__(self, driver, extruder, journal: Journal, cfg: AgentConfig,
-                 progress: Callable[[int, dict], str | None]) -> None:
+                 progress: Callable[[int, dict], str | None],
+                 paused: Callable[[bool, int], None] | None = None) -> None:
         self.driver, self.extruder, self.journal, self.cfg = driver, extruder, journal, cfg
         self.progress = progress
+        self.paused = paused                       # told (True, layer) on holding, (False, layer) on going on
         self.controls = Controls()
 
     def _stop_everything(self) -> None:
@@ -117,7 +119,7 @@ class Executor:
                 self.journal.append(job_id, "layer_done", k, token=token)
                 done = k + 1
                 self.controls.command(self.progress(done, {"layer": k}))
-                self._pause_point()
+                self._pause_point(done)
             self.journal.append(job_id, "finished", done, token=token)
             return Outcome("done", done)
         except _Stop as s:
@@ -168,10 +170,16 @@ class Executor:
         if c.cancel.is_set():
             raise _Stop("cancelled")
 
-    def _pause_point(self) -> None:
+    def _pause_point(self, layer: int) -> None:
+        held = False
         while self.controls.paused.is_set():
+            if not held and self.paused is not None:
+                held = True
+                self.paused(True, layer)
             self._check()
             time.sleep(0.2)
+        if held and self.paused is not None:
+            self.paused(False, layer)
         self._check()
 
 

@@ -268,6 +268,9 @@ def test_operator_pause_holds_at_a_layer_boundary_and_resume_continues(svc, tmp_
         assert len(drv.calls) == n_calls and t.is_alive()
         assert agent.journal.state(jid).layers_done == 2 and agent.journal.state(jid).open_layer is None
         assert job(svc, jid)["state"] == "printing"
+        with client(svc, "operator") as c:                              # the machines page says so
+            m = [m for m in c.get("/v1/machines").json() if m["id"] == "sim-6"][0]
+            assert (m["state"], m["job_id"], m["layer"]) == ("paused", jid, 2), m
         with client(svc, "operator") as c:
             assert c.post(f"/v1/jobs/{jid}/command", json={"command": "resume"}).status_code == 200
         t.join(60)
