@@ -112,15 +112,22 @@ def renew(s: Session, job_id: str, token: str, machine_id: str, lease_s: float =
     return job
 
 
-def report_progress(s: Session, job_id: str, token: str, machine_id: str, layers_done: int,
-                    detail: dict[str, Any] | None) -> Job:
-    job = _held(s, job_id, token, machine_id)
+def _catch_up(job: Job, layers_done: int | None) -> None:
+    """Move ``layers_done`` forward to an agent's count (never back, never past the plan)."""
+    if layers_done is None:
+        return
     if layers_done < job.layers_done:
         raise Conflict(f"layers_done cannot go back ({job.layers_done} → {layers_done})", code="progress_backwards")
     total = (job.summary or {}).get("layers")
     if total is not None and layers_done > total:
         raise Unprocessable(f"the plan has {total} layers, not {layers_done}", code="progress_invalid")
     job.layers_done = layers_done
+
+
+def report_progress(s: Session, job_id: str, token: str, machine_id: str, layers_done: int,
+                    detail: dict[str, Any] | None) -> Job:
+    job = _held(s, job_id, token, machine_id)
+    _catch_up(job, layers_done)
     job.print_detail = detail
     job.print_lease_until = utcnow() + timedelta(seconds=PRINT_LEASE_S)
     job.version += 1
@@ -141,18 +148,6 @@ def _lapsed_claim(job: Job, token: str, machine_id: str) -> bool:
     return (job.state == JobState.interrupted.value and job.machine_id == machine_id
             and detail.get("reason") == "lease lapsed" and isinstance(detail.get("lapsed_claim"), str)
             and secrets.compare_digest(detail["lapsed_claim"], _claim_digest(token)))
-
-
-def _catch_up(job: Job, layers_done: int | None) -> None:
-    """Move ``layers_done`` forward to an agent's count (never back, never past the plan)."""
-    if layers_done is None:
-        return
-    if layers_done < job.layers_done:
-        raise Conflict(f"layers_done cannot go back ({job.layers_done} → {layers_done})", code="progress_backwards")
-    total = (job.summary or {}).get("layers")
-    if total is not None and layers_done > total:
-        raise Unprocessable(f"the plan has {total} layers, not {layers_done}", code="progress_invalid")
-    job.layers_done = layers_done
 
 
 def _late_end(s: Session, job: Job, machine_id: str, outcome: JobState, reason: str | None,
