@@ -102,7 +102,15 @@ sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT))
 
 import meshgen  # noqa: E402
-from service_util import Proc, create_key, free_port, hollowprint, pg_database, service_env  # noqa: E402
+from service_util import (  # noqa: E402
+    Proc,
+    create_key,
+    fake_ur_agent_toml,
+    free_port,
+    hollowprint,
+    pg_database,
+    service_env,
+)
 
 from machine_agent.config import AgentConfig  # noqa: E402
 from machine_agent.driver import quantize_like_ur_rtde  # noqa: E402
@@ -255,27 +263,8 @@ class World:
     def write_agent_config(self) -> None:
         d = self.agent_cfg_path.parent
         d.mkdir(parents=True, exist_ok=True)
-        self.agent_cfg_path.write_text(f"""
-[service]
-url = "{self.url}"
-machine_id = "{MACHINE}"
-key = "{self.keys['machine']}"
-[robot]
-host = "127.0.0.1"
-driver = "ur_rtde"
-stall_timeout = 3.0        # the fake shares 2 loaded cores with everything else
-command_timeout = 30.0
-path_upload_timeout = 60.0
-[extruder]
-driver = "ur_analog"
-digital_pin = 1
-analog_pin = 0
-[agent]
-journal = "{self.journal_path}"
-work_dir = "{d / 'work'}"
-poll_seconds = 0.5
-renew_seconds = 1.0
-""")
+        self.agent_cfg_path.write_text(fake_ur_agent_toml(self.url, MACHINE, self.keys["machine"],
+                                                          self.journal_path, d / "work"))
 
     def start_agent(self) -> None:
         env = dict(os.environ)

@@ -187,3 +187,29 @@ def tiny_column(path: Path, height: float = 5.0, radius: float = 4.0) -> Path:
 
 
 FAST_PARAMS = '{"skeleton_samples": 300}'
+
+
+def fake_ur_agent_toml(url: str, machine_id: str, key: str, journal: Path, work_dir: Path) -> str:
+    """An agent config for the fake UR controller on 127.0.0.1 (ur_rtde driver, UR analog
+    extruder on DO1/AO0), with timeouts for 2 loaded cores and fast polling."""
+    return f"""
+[service]
+url = "{url}"
+machine_id = "{machine_id}"
+key = "{key}"
+[robot]
+host = "127.0.0.1"
+driver = "ur_rtde"
+stall_timeout = 3.0        # the fake shares 2 loaded cores with everything else
+command_timeout = 30.0
+path_upload_timeout = 60.0
+[extruder]
+driver = "ur_analog"
+digital_pin = 1
+analog_pin = 0
+[agent]
+journal = "{journal}"
+work_dir = "{work_dir}"
+poll_seconds = 0.5
+renew_seconds = 1.0
+"""

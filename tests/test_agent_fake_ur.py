@@ -107,29 +107,10 @@ def test_a_job_printed_on_the_fake_controller(svc, fake, tmp_path):  # noqa: F81
 def _agent_proc(svc, tmp_path, log_name, machine="ur5-kill"):  # noqa: F811
     import sys
 
-    from service_util import ROOT, Proc
+    from service_util import ROOT, Proc, fake_ur_agent_toml
     cfg = tmp_path / "agent.toml"
-    cfg.write_text(f"""
-[service]
-url = "{svc['url']}"
-machine_id = "{machine}"
-key = "{svc['keys']['machine']}"
-[robot]
-host = "127.0.0.1"
-driver = "ur_rtde"
-stall_timeout = 3.0        # the fake shares 2 loaded cores with the test suite
-command_timeout = 30.0
-path_upload_timeout = 60.0
-[extruder]
-driver = "ur_analog"
-digital_pin = 1
-analog_pin = 0
-[agent]
-journal = "{tmp_path / 'journal.db'}"
-work_dir = "{tmp_path / 'work'}"
-poll_seconds = 0.5
-renew_seconds = 1.0
-""")
+    cfg.write_text(fake_ur_agent_toml(svc["url"], machine, svc["keys"]["machine"], tmp_path / "journal.db",
+                                      tmp_path / "work"))
     import os
     return Proc([sys.executable, "-m", "service.cli", "agent", "--config", str(cfg)], dict(os.environ),
                 tmp_path / log_name) if ROOT else None
