@@ -223,6 +223,7 @@ def test_an_operator_sees_actions_and_the_machines(page, svc):
     page.goto(svc["url"] + f"/ui/#/jobs/{job_id}")
     expect(page.locator(".job-head .badge")).to_have_text("interrupted")
     expect(page.locator("#job-error")).to_contain_text("agent restarted")
+    expect(page.locator("#cancel")).to_be_visible()                      # an operator may also end it here
     page.locator("#resume").click()                                     # from the first layer not done
     expect(page.locator(".job-head .badge")).to_have_text("released")
     with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['operator']}"}) as c:

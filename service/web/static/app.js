@@ -6,6 +6,8 @@
 const KEY = "hollowprint.key";
 const FINAL = new Set(["succeeded", "failed", "cancelled", "done", "aborted"]);
 const ACTIVE = new Set(["queued", "running"]);
+// what an operator may also cancel: a released job, a print (the robot stops), a stopped print
+const PRINT_CANCELLABLE = new Set(["released", "printing", "interrupted", "aborted"]);
 const OPERATOR = new Set(["operator", "admin"]);
 const main = document.getElementById("main");
 let session = null;          // {key, role, name, key_id}
@@ -387,7 +389,7 @@ async function jobsPage(signal) {
   const matches = (j) => (!stateSel.value || j.state === stateSel.value) &&
     (!search.value || j.name.toLowerCase().includes(search.value.toLowerCase()));
   const rowOf = (j) => {
-    const cancel = ACTIVE.has(j.state) || (OPERATOR.has(session.role) && ["released", "printing", "interrupted", "aborted"].includes(j.state))
+    const cancel = ACTIVE.has(j.state) || (OPERATOR.has(session.role) && PRINT_CANCELLABLE.has(j.state))
       ? h("button", { type: "button", class: "small", "aria-label": `Cancel ${j.name}`, onclick: async () => {
           try { await api(`/v1/jobs/${j.id}/cancel`, { method: "POST" }); toast(`Cancel requested for ${j.name}`); }
           catch (e) { toast(e.message, "error"); }
@@ -466,7 +468,7 @@ async function jobPage(id, signal) {
       h("div", { class: "meta" }, `job ${j.id} · created ${fmtDate(j.created_at)}`,
         j.stage && !FINAL.has(j.state) ? ` · ${j.stage}` : "", j.machine_id ? ` · machine ${j.machine_id}` : "",
         j.layers_done ? ` · ${j.layers_done} layers printed` : ""),
-      ACTIVE.has(j.state) ? h("button", { type: "button", id: "cancel", onclick: async () => {
+      ACTIVE.has(j.state) || (isOp && PRINT_CANCELLABLE.has(j.state)) ? h("button", { type: "button", id: "cancel", onclick: async () => {
         try { await api(`/v1/jobs/${j.id}/cancel`, { method: "POST" }); toast("Cancel requested"); } catch (e) { toast(e.message, "error"); }
       } }, "Cancel") : null);
     errorBox.replaceChildren();
