@@ -217,6 +217,14 @@ def test_an_operator_sees_actions_and_the_machines(page, svc):
         c.post("/v1/machines/ur5-ui/heartbeat", json={"state": "printing", "job_id": job_id, "layer": 3})
         expect(row.locator(".badge")).to_have_text("printing", timeout=10_000)
         expect(row).to_contain_text(job_id)
+        # stopping a print takes two clicks: one arms the button, and nothing is sent yet
+        page.goto(svc["url"] + f"/ui/#/jobs/{job_id}")
+        expect(page.locator(".job-head .badge")).to_have_text("printing")
+        page.locator("#cancel").click()
+        expect(page.locator("#cancel")).to_have_text("Stop the print? Click again")
+        with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['operator']}"}) as o:
+            assert o.get(f"/v1/jobs/{job_id}").json()["state"] == "printing"
+            assert c.post(f"/v1/jobs/{job_id}/lease", json=body).json()["command"] is None
         r = c.post(f"/v1/jobs/{job_id}/finish", json={**body, "outcome": "interrupted", "layers_done": 3,
                                                        "reason": "agent restarted"})
         assert r.status_code == 200, r.text
@@ -294,6 +302,21 @@ def test_the_name_filter_and_cancel_from_the_job_list(page, svc):
     expect(rows["beta-column"].get_by_role("button", name="Cancel beta-column")).to_have_count(0)
     with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['operator']}"}) as c:
         assert c.get(f"/v1/jobs/{ids['beta-column']}").json()["state"] == "cancelled"
+        assert c.post(f"/v1/jobs/{ids['alpha-bracket']}/release", json={"machine": "ur5-list"}).status_code == 200
+    # a print is stopped from the list with two clicks; the robot gets the cancel with its lease
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['machine']}"}) as m:
+        assert m.post("/v1/machines", json={"machine_id": "ur5-list", "info": {}}).status_code in (200, 201)
+        tok = m.post("/v1/machines/ur5-list/claim").json()["token"]
+        lease = {"machine_id": "ur5-list", "token": tok}
+        page.fill("#filter-name", "alpha")
+        expect(rows["alpha-bracket"].locator(".badge")).to_have_text("printing", timeout=10_000)
+        button = rows["alpha-bracket"].get_by_role("button", name="Cancel alpha-bracket")
+        button.click()
+        expect(button).to_have_text("Stop the print? Click again")
+        assert m.post(f"/v1/jobs/{ids['alpha-bracket']}/lease", json=lease).json()["command"] is None
+        button.click()
+        expect(page.locator("#toast")).to_contain_text("Cancel requested for alpha-bracket")
+        assert m.post(f"/v1/jobs/{ids['alpha-bracket']}/lease", json=lease).json()["command"] == "cancel"
     assert not page.errors, page.errors
 
 

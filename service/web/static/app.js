@@ -368,6 +368,22 @@ function uploadWithProgress(fd, onProgress) {
   });
 }
 
+// A Cancel button. Stopping a robot mid-print takes a second click within 5 s (the first
+// one arms it and says so), so a stray tap on a tablet does not end a print.
+function cancelButton(j, attrs, done) {
+  const b = h("button", { type: "button", ...attrs }, "Cancel");
+  const send = async () => {
+    try { await api(`/v1/jobs/${j.id}/cancel`, { method: "POST" }); toast(done); } catch (e) { toast(e.message, "error"); }
+  };
+  b.addEventListener("click", async () => {
+    if (j.state !== "printing" || b.dataset.armed === "1") return send();
+    b.dataset.armed = "1";
+    b.textContent = "Stop the print? Click again";
+    setTimeout(() => { b.dataset.armed = ""; b.textContent = "Cancel"; }, 5000);
+  });
+  return b;
+}
+
 // ------------------------------------------------------------------ job list
 async function jobsPage(signal) {
   const params = new URLSearchParams(location.hash.split("?")[1] || "");
@@ -390,10 +406,7 @@ async function jobsPage(signal) {
     (!search.value || j.name.toLowerCase().includes(search.value.toLowerCase()));
   const rowOf = (j) => {
     const cancel = ACTIVE.has(j.state) || (OPERATOR.has(session.role) && PRINT_CANCELLABLE.has(j.state))
-      ? h("button", { type: "button", class: "small", "aria-label": `Cancel ${j.name}`, onclick: async () => {
-          try { await api(`/v1/jobs/${j.id}/cancel`, { method: "POST" }); toast(`Cancel requested for ${j.name}`); }
-          catch (e) { toast(e.message, "error"); }
-        } }, "Cancel") : null;
+      ? cancelButton(j, { class: "small", "aria-label": `Cancel ${j.name}` }, `Cancel requested for ${j.name}`) : null;
     const s = j.summary || {};
     return h("tr", { "data-job": j.id, "data-state": j.state },
       h("td", {}, h("a", { href: `#/jobs/${j.id}` }, j.name)),
@@ -468,9 +481,8 @@ async function jobPage(id, signal) {
       h("div", { class: "meta" }, `job ${j.id} · created ${fmtDate(j.created_at)}`,
         j.stage && !FINAL.has(j.state) ? ` · ${j.stage}` : "", j.machine_id ? ` · machine ${j.machine_id}` : "",
         j.layers_done ? ` · ${j.layers_done} layers printed` : ""),
-      ACTIVE.has(j.state) || (isOp && PRINT_CANCELLABLE.has(j.state)) ? h("button", { type: "button", id: "cancel", onclick: async () => {
-        try { await api(`/v1/jobs/${j.id}/cancel`, { method: "POST" }); toast("Cancel requested"); } catch (e) { toast(e.message, "error"); }
-      } }, "Cancel") : null);
+      ACTIVE.has(j.state) || (isOp && PRINT_CANCELLABLE.has(j.state))
+        ? cancelButton(j, { id: "cancel" }, "Cancel requested") : null);
     errorBox.replaceChildren();
     if (j.error) errorBox.append(h("strong", {}, `${j.error.code}: `), j.error.message);
     if (j.print_detail && j.print_detail.reason && ["aborted", "interrupted"].includes(j.state)) {
