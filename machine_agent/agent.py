@@ -49,7 +49,9 @@ class _LeaseKeeper(threading.Thread):
         while not self.done.wait(min(self.period, max(0.05, self.expires - time.monotonic()))):
             sent = time.monotonic()
             try:
-                self.ex.controls.command(self.client.renew(self.claim.id, self.claim.token))
+                # a hanging call must not carry the robot past the lease: bound it by what is left
+                left = max(0.5, min(10.0, self.expires - sent))
+                self.ex.controls.command(self.client.renew(self.claim.id, self.claim.token, timeout=left))
                 self.expires = sent + self.lease_s - self.margin
             except LeaseLost as exc:
                 self.ex.controls.why = str(exc)

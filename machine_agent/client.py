@@ -99,9 +99,11 @@ class ServiceClient:
         d = r.json()
         return ClaimedJob(d["job"], d["token"], float(d["lease_seconds"]), int(d["resume_from"]))
 
-    def renew(self, job_id: str, token: str) -> str | None:
-        """Renew the lease; returns an operator's pending command (pause/resume/cancel) or None."""
-        return self._call("POST", f"/v1/jobs/{job_id}/lease", json=self._body(token)).json().get("command")
+    def renew(self, job_id: str, token: str, timeout: float | None = None) -> str | None:
+        """Renew the lease; returns an operator's pending command (pause/resume/cancel) or None.
+        ``timeout`` (s) bounds this call below the client's default."""
+        kw = {} if timeout is None else {"timeout": timeout}
+        return self._call("POST", f"/v1/jobs/{job_id}/lease", json=self._body(token), **kw).json().get("command")
 
     def progress(self, job_id: str, token: str, layers_done: int, detail: dict | None = None) -> str | None:
         return self._call("POST", f"/v1/jobs/{job_id}/progress",

@@ -370,10 +370,11 @@ def test_an_unreachable_service_stops_the_print_once_the_lease_has_lapsed(svc, t
         c = real_claim()
         return None if c is None else dataclasses.replace(c, lease_seconds=1.0)
 
-    def renew(job_id, token):
+    def renew(job_id, token, timeout=None):
         if down.is_set():
             raise ServiceUnavailable("connection refused (test)")
-        return real_renew(job_id, token)
+        assert timeout is not None and 0.5 <= timeout <= 1.0             # bounded by the 1 s lease
+        return real_renew(job_id, token, timeout=timeout)
 
     def progress(job_id, token, layers_done, detail=None):
         if layers_done >= 2:
