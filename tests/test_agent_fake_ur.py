@@ -216,10 +216,12 @@ def test_a_fault_mid_print_aborts_with_its_reason_and_nothing_moves_after(svc, f
         i_fault = next(i for i, e in enumerate(log) if e["event"] == "state" and e["what"] == state_event)
         if fault == "stream_stall":
             # a stall is only seen after stall_timeout: count from the program's stop, whichever
-            # came first - the driver's dashboard stop, or the controller's own stop when ur_rtde
-            # dropped the stalled connections (then the dashboard stop finds nothing to stop)
-            stops = [i for i, e in enumerate(log) if i > i_fault and e["event"] == "state"
-                     and e["what"] == "script_stopped"]
+            # came first - the driver's dashboard stop (logged as the dashboard line, whether or
+            # not the stalled script was still there to stop), or the controller's own stop when
+            # ur_rtde dropped the stalled connections
+            stops = [i for i, e in enumerate(log) if i > i_fault and (
+                (e["event"] == "state" and e["what"] == "script_stopped")
+                or (e["event"] == "dashboard" and e.get("line") == "stop"))]
             assert stops, (log[i_fault:][:20], a.tail())
             i_fault = stops[0]
         after = [e for e in log[i_fault + 1:] if e["event"] == "command" and e["cmd"] in MOTION_CMDS]
