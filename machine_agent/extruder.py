@@ -74,11 +74,9 @@ class UrIoExtruder:
             self._level = level
 
     def start(self, rate: float, filament: float) -> None:
-        """Switch the enable on (the analog rate too, unless prepare() already set this one)."""
-        if self.apin is not None and self._level != rate / self.max_rate:
+        """Switch the enable on (prepare() first, unless it already set this rate)."""
+        if self._level != rate / self.max_rate:
             self.prepare(rate, filament)
-        elif rate > self.max_rate * (1 + 1e-9):
-            raise ExtruderError(f"filament rate {rate:.3f} mm/s exceeds the extruder's {self.max_rate} mm/s")
         self.driver.set_digital_out(self.dpin, True)
         self.on = True
 

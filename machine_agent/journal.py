@@ -120,16 +120,17 @@ class Journal:
             out[layer] = out.get(layer, 0) + 1
         return out
 
+    def _states(self) -> list[JobState]:
+        return [self.state(r[0]) for r in self._db.execute("SELECT DISTINCT job_id FROM entries").fetchall()]
+
     def unfinished(self) -> list[JobState]:
         """Jobs whose latest run never recorded an end: the robot stopped in them (crash)."""
-        ids = [r[0] for r in self._db.execute("SELECT DISTINCT job_id FROM entries")]
-        return [st for st in (self.state(j) for j in ids) if not st.finished]
+        return [st for st in self._states() if not st.finished]
 
     def unreported(self) -> list[JobState]:
         """Jobs whose latest run ended here but whose end the service never acknowledged (the
         agent stopped between journalling the end and reporting it)."""
-        ids = [r[0] for r in self._db.execute("SELECT DISTINCT job_id FROM entries")]
-        return [st for st in (self.state(j) for j in ids) if st.finished and not st.reported]
+        return [st for st in self._states() if st.finished and not st.reported]
 
     def check_start(self, job_id: str, from_layer: int) -> None:
         """Refuse a run that would execute a layer this robot has already completed."""

@@ -17,6 +17,7 @@ import numpy as np
 
 from planner import ur5
 from planner.machine_config import Ur5Calibration
+from planner.toolpath_model import Move
 
 from .program import UrProgram
 
@@ -69,18 +70,13 @@ def check_speeds(prog: UrProgram, max_speed_m_s: float) -> None:
         raise Refused("speed_limit", f"waypoint {i} asks for {worst:.3f} m/s; this robot allows {max_speed_m_s} m/s")
 
 
-def plan_lift(cal: Ur5Calibration, q_now: np.ndarray, lift_mm: float, steps: int = 8) -> np.ndarray | None:
+def plan_lift(cal: Ur5Calibration, q_now: np.ndarray, lift_mm: float,
+              steps: int = 8) -> tuple[np.ndarray, np.ndarray] | None:
     """The first motion of every run: a straight retract of the nozzle by ``lift_mm`` along its
     own axis (the TCP's -z, away from the part it may be touching after a stop), checked with
     the robot-side preflight at ``steps`` points along the way. Returns the lifted TCP pose
-    (m, rad, base frame) for a linear move, or None when ``lift_mm`` is 0."""
-    got = plan_lift_joints(cal, q_now, lift_mm, steps)
-    return None if got is None else got[0]
-
-
-def plan_lift_joints(cal: Ur5Calibration, q_now: np.ndarray, lift_mm: float,
-                     steps: int = 8) -> tuple[np.ndarray, np.ndarray] | None:
-    """:func:`plan_lift`, also returning the joints (rad) at the lifted pose."""
+    (m, rad, base frame) for a linear move and the joints there (rad), or None when
+    ``lift_mm`` is 0."""
     if lift_mm <= 0:
         return None
     T_tool = ur5.pose_to_matrix(np.asarray(cal.tool_offset, float))
@@ -107,7 +103,7 @@ def printed_top_plane(prog: UrProgram, cal: Ur5Calibration, from_layer: int) -> 
         T = ur5.pose_to_matrix(np.asarray(cal.plate_pose, float))
         n = T[:3, 2]
         return n, float(n @ T[:3, 3])
-    sel = np.flatnonzero((prog.layer == from_layer - 1) & (prog.kind == 0))      # Move.PRINT
+    sel = np.flatnonzero((prog.layer == from_layer - 1) & (prog.kind == int(Move.PRINT)))
     if len(sel) == 0:
         sel = np.flatnonzero(prog.layer == from_layer - 1)
     if len(sel) == 0:

@@ -85,14 +85,14 @@ def _joints_at(p, cal, i):
 
 
 def test_the_approach_from_the_start_pose_and_after_a_fault_is_accepted(plan):
-    from machine_agent.verify import check_approach, check_reach, plan_lift_joints
+    from machine_agent.verify import check_approach, check_reach, plan_lift
     p = load_program(plan)
     cal = Ur5Calibration()
     q = check_reach(p, cal, np.array(cal.q_start), 0)
     assert check_approach(p, cal, np.array(cal.q_start), q[0], 0) > 1.0          # a fresh start
     k = int(p.layers[len(p.layers) // 2])
     i = int(np.flatnonzero((p.layer == k) & (p.kind == 0))[3])                    # stopped mid-layer k
-    _pose, q_lift = plan_lift_joints(cal, q[i], 20.0)
+    _pose, q_lift = plan_lift(cal, q[i], 20.0)
     q_k = check_reach(p, cal, q_lift, k)
     assert check_approach(p, cal, q_lift, q_k[0], k) > 1.0                        # resume at layer k
 
