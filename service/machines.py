@@ -92,11 +92,17 @@ def claim_next(s: Session, m: Machine, lease_s: float = PRINT_LEASE_S,
     return None
 
 
-def _held(s: Session, job_id: str, token: str, machine_id: str) -> Job:
-    job = s.get(Job, job_id)
+def _load(s: Session, job_id: str) -> Job:
+    """The job's current row, locked for this transaction (vs an operator's concurrent change)."""
+    job = s.get(Job, job_id, with_for_update=True, populate_existing=True)
     if job is None:
         raise NotFound(f"no job {job_id[:40]!r}", code="job_not_found")
-    s.refresh(job)
+    return job
+
+
+def _held(s: Session, job_id: str, token: str, machine_id: str, job: Job | None = None) -> Job:
+    """``job`` (loaded if not given), provided this claim still holds it; else 409 lease_lost."""
+    job = _load(s, job_id) if job is None else job
     if job.state != JobState.printing.value or job.print_token != token or job.machine_id != machine_id:
         raise Conflict(f"job {job_id} is not held by this claim (state {job.state}); stop and ask an operator",
                        code="lease_lost", state=job.state)
@@ -170,10 +176,7 @@ def _late_end(s: Session, job: Job, machine_id: str, outcome: JobState, reason: 
         job.resume_from, job.print_detail = job.layers_done, info
         note_request(s, job, actor, f"{outcome.value} reported after the lease lapsed: layers done "
                                     f"{before} → {job.layers_done}" + (f" ({reason})" if reason else ""))
-    m = s.get(Machine, machine_id)
-    if m is not None and m.job_id in (None, job.id):
-        m.state = "idle" if outcome == JobState.done else ("fault" if outcome == JobState.aborted else "idle")
-        m.job_id, m.last_seen = None, utcnow()
+    _machine_after_end(s, machine_id, outcome, only_if_on=job.id)
     return job
 
 
@@ -181,11 +184,10 @@ def finish(s: Session, job_id: str, token: str, machine_id: str, outcome: JobSta
            layers_done: int | None, detail: dict[str, Any] | None) -> Job:
     """The agent ends its claim: ``done``, ``aborted`` (a fault; with the reason) or ``interrupted``.
     A claim whose lease lapsed may still report its end once (see the module docstring)."""
-    late = s.get(Job, job_id, with_for_update=True, populate_existing=True)   # vs an operator's resume
-    if late is not None:
-        if _lapsed_claim(late, token, machine_id):
-            return _late_end(s, late, machine_id, outcome, reason, layers_done, detail)
-    job = _held(s, job_id, token, machine_id)
+    job = _load(s, job_id)
+    if _lapsed_claim(job, token, machine_id):
+        return _late_end(s, job, machine_id, outcome, reason, layers_done, detail)
+    job = _held(s, job_id, token, machine_id, job)
     total = (job.summary or {}).get("layers")
     _catch_up(job, layers_done)
     if outcome == JobState.done and total is not None and job.layers_done != total:
@@ -200,11 +202,18 @@ def finish(s: Session, job_id: str, token: str, machine_id: str, outcome: JobSta
                print_token=None, print_lease_until=None, print_command=None,
                resume_from=job.layers_done, print_detail={**(detail or {}), "reason": reason,
                                                           "layers_done": job.layers_done})
-    m = s.get(Machine, machine_id)
-    if m is not None:
-        m.state = "fault" if outcome == JobState.aborted else "idle"
-        m.job_id, m.last_seen = None, utcnow()
+    _machine_after_end(s, machine_id, outcome)
     return job
+
+
+def _machine_after_end(s: Session, machine_id: str, outcome: JobState, only_if_on: str | None = None) -> None:
+    """The machine after a run's end: ``fault`` after an abort, else ``idle``, with no job. A
+    late report (``only_if_on``) leaves a machine that has moved on to another job alone."""
+    m = s.get(Machine, machine_id)
+    if m is None or (only_if_on is not None and m.job_id not in (None, only_if_on)):
+        return
+    m.state = "fault" if outcome == JobState.aborted else "idle"
+    m.job_id, m.last_seen = None, utcnow()
 
 
 def plate_cleared(s: Session, m: Machine, actor: str) -> Machine:
