@@ -38,7 +38,6 @@ from shapely import affinity
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 
-from .errors import ParameterError
 from .frames import plane_frame
 from .params import PlanParams
 from .part import Part
@@ -251,7 +250,9 @@ def paper_offset(uniform, gam: BaseGeometry, r: float, l_low: float, l_up: float
         else:
             lo = mid
     h = uniform(hi)
-    return (hi, h) if not h.is_empty else (None, EMPTY)
+    if h.is_empty or not good(h):         # l_U itself leaves an unsupported hollow: the layer is solid
+        return None, EMPTY
+    return hi, h
 
 
 @dataclass
@@ -395,18 +396,19 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> Hollow
     regions = [layer_region(L) for L in layers]
     secs = [_section(part, L, R) for L, R in zip(layers, regions)]
     floor, roof = shell_counts(layers, params.shell_thickness, closed)
+    stats = {"bisections": 0, "widened_layers": 0, "unsupported_solid": 0}
     if mode != "solid" and floor + roof >= n:
+        # a part thinner than its floor and roof (a plate, a tray): nothing to hollow; it prints solid
         height = float(sum(L.k_min for L in layers))
-        raise ParameterError(
-            f"shell_thickness {params.shell_thickness:g} mm leaves no room for a hollow: floor and roof "
-            f"need {floor} + {roof} layers of the {n} (the part is at least {height:.2f} mm thick along "
-            f"its build directions); use a thinner shell or hollow_mode=solid",
-            field="shell_thickness")
+        stats["solid_reason"] = (
+            f"shell_thickness {params.shell_thickness:g} mm leaves no room for a hollow: floor and roof need "
+            f"{floor} + {roof} layers of the {n} (the part is at least {height:.2f} mm thick along its build "
+            "directions): printed solid")
+        mode = "solid"
     out: list[HollowLayer | None] = [None] * n
     gam = EMPTY              # Γ_r of the layer above, in the current layer's frame
     r_up = 0.0               # the relaxation r of the layer above (that Γ_r was shrunk by)
     last_offset = None       # l0 of the layer above: brackets the next bisection
-    stats = {"bisections": 0, "widened_layers": 0, "unsupported_solid": 0}
     for i in range(n - 1, -1, -1):
         L, R = layers[i], regions[i]
         r = max(0.0, L.k_min * sin_a)
@@ -451,6 +453,14 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> Hollow
         M = _polygonal(shapely.set_precision(M, GRID))
         H = _drop_dust(shapely.set_precision(H, GRID)) if not H.is_empty else H
         ok, ov = overlap_ok(H, gam, r_up)
+        if not ok:
+            # the bisection assumes support is monotone in l0, and the clean-up above (slits, thin
+            # strands, the precision grid) reshapes the hollow: where the result no longer holds
+            # the layer above, the layer is solid rather than a plan that fails its own check
+            M, H, solid = R, EMPTY, "unsupported"
+            M = _polygonal(shapely.set_precision(M, GRID))
+            stats["unsupported_solid"] += 1
+            ok, ov = True, 0.0
         out[i] = HollowLayer(region=R, material=M, hollow=H, offset=offset, r=r, solid=solid,
                              support_overlap=ov, extras={"supported": ok})
         if i > 0:

@@ -24,8 +24,8 @@ from .part import Part
 
 #: boundary loops shorter than this fraction of the bounding-box diagonal are holes to fill
 SMALL_HOLE_FRACTION = 0.05
-#: bodies with less than this fraction of the total area are stray fragments (dropped)
-FRAGMENT_AREA_FRACTION = 1e-3
+#: bodies enclosing less than this fraction of the total volume are debris (dropped, spec §2)
+DEBRIS_VOLUME_FRACTION = 1e-3
 #: a base candidate must cover at least this fraction of the surface
 BASE_MIN_AREA_FRACTION = 0.01
 #: flat faces within this relative area of the largest compete on closeness to -Z
@@ -38,10 +38,22 @@ class Intake:
     transform: np.ndarray                   # (4, 4) file (unit-scaled) -> plate frame
     sha256: str
     report: dict[str, Any] = field(default_factory=dict)
+    #: the orientation candidates (spec §2 "Orientation"): dicts with ``rotation`` (3×3), ``how``
+    #: (mode and facts) and ``screen`` (the area that overhangs under a vertical build, mm²)
+    candidates: list[dict] = field(default_factory=list)
+    #: which of them this intake is placed in
+    candidate: int = 0
+    _closed: Any = None
 
     @property
     def warnings(self) -> list[str]:
         return self.report.get("warnings", [])
+
+    def oriented(self, k: int) -> Intake:
+        """The same mesh placed in orientation candidate ``k`` (raises TooLarge if it does not fit)."""
+        if k == self.candidate:
+            return self
+        return self._closed.place(self.candidates, k)
 
 
 def intake_file(path: str, params: PlanParams | None = None) -> Intake:
@@ -79,22 +91,7 @@ def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") 
     labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
     n_bodies = int(labels.max() + 1) if len(labels) else 0
     if n_bodies > 1:
-        area = np.bincount(labels, weights=mesh.area_faces)
-        keep = area >= FRAGMENT_AREA_FRACTION * area.sum()
-        if keep.sum() > 1:
-            sizes = sorted((int(c) for c in np.bincount(labels)[keep]), reverse=True)
-            raise errors.SeveralBodies(
-                f"the mesh has {int(keep.sum())} separate bodies (faces per body: {sizes[:8]}); only one "
-                "body per job is supported: join them into one solid or submit them separately",
-                bodies=int(keep.sum()), faces_per_body=sizes)
-        if not params.repair:
-            raise errors.SeveralBodies(f"the mesh has {n_bodies} bodies, {n_bodies - 1} of them tiny fragments "
-                                       "(enable repair to drop them)", bodies=n_bodies)
-        main = int(np.argmax(area))
-        mesh.update_faces(labels == main)
-        mesh.remove_unreferenced_vertices()
-        repairs.append({"repair": "dropped_fragments", "count": n_bodies - 1,
-                        "message": f"dropped {n_bodies - 1} stray fragment(s) with < 0.1 % of the area"})
+        mesh = _drop_debris(mesh, labels, n_bodies, repairs, warnings, params.repair)
 
     # manifoldness and boundary ------------------------------------------------------
     _, counts = np.unique(_edge_keys(mesh.faces, len(mesh.vertices)), return_counts=True)
@@ -113,18 +110,15 @@ def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") 
         warnings.append(f"the mesh is open: {rims} boundary loop(s) left open as rims (no roof there); "
                         "the planner closes them virtually for volumes")
 
-    # genus on the closed surface: chi = V - E + F = 2 - 2g
+    # genus on the closed surface: chi = V - E + F = 2 - 2g. Genus > 0 (a tube, a ring, a plate
+    # with holes) is no reason to refuse (spec §2): it is reported, and the skeleton stage then
+    # guides the sequence by the volume fraction instead of a curve
     n_edges = len(np.unique(_edge_keys(faces, len(verts))))
     chi = len(verts) - n_edges + len(faces)
-    genus = (2 - chi) // 2
-    if genus > 0:
-        raise errors.NonZeroGenus(
-            f"the part has genus {genus} ({genus} through-hole{'s' if genus > 1 else ''} or handle"
-            f"{'s' if genus > 1 else ''}); only genus-0 parts are supported (the paper's stated limitation)",
-            genus=int(genus))
-    if chi != 2:
-        raise errors.NotManifold(f"the surface is not a closed manifold sphere (Euler characteristic {chi})",
+    if chi > 2 or chi % 2:
+        raise errors.NotManifold(f"the surface is not a closed orientable manifold (Euler characteristic {chi})",
                                  euler=int(chi))
+    genus = (2 - chi) // 2
 
     # orientation: outward normals (positive volume)
     vol = _volume(verts, faces)
@@ -140,56 +134,173 @@ def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") 
                                     volume=float(vol))
 
     # orient and place ----------------------------------------------------------------
-    rot, how = _orientation(verts, faces, virtual, params)
-    if how["mode"] == "as_is":
-        warnings.append(f"orientation: {how['reason']}")
-    vr = verts @ rot.T
-    base_z = vr[:, 2].min()
-    low = vr[:, 2] <= base_z + 1e-6 * scale + 1e-9
-    cx, cy = vr[low, 0].mean(), vr[low, 1].mean()
-    shift = np.array([-cx, -cy, -base_z])
-    vr = vr + shift
-    T = np.eye(4)
-    T[:3, :3] = rot
-    T[:3, 3] = shift
-    extents = np.ptp(vr, axis=0)
-    bv = np.asarray(params.build_volume, float)
-    if np.any(extents > bv + 1e-9):
-        raise errors.TooLarge(
-            f"the part measures {extents[0]:.1f} × {extents[1]:.1f} × {extents[2]:.1f} mm, larger than the build "
-            f"volume {bv[0]:g} × {bv[1]:g} × {bv[2]:g} mm (check the units: now '{params.units}')",
-            extents=extents.round(3).tolist(), build_volume=bv.tolist())
-    size = float(extents.max())
-    if size < 5.0:
-        warnings.append(f"the part is only {size:.3g} mm long: are the units right? (units='{params.units}'; "
-                        "a file in inches or metres needs units=inch or units=m)")
-    elif size > 2000.0:
-        warnings.append(f"the part is {size:.0f} mm long: are the units right? (units='{params.units}')")
-
-    part = Part(vertices=vr, faces=faces, virtual=virtual, open_rims=rims)
-    real = ~virtual
-    report = {
+    common = {
         "source": source,
         "input": stats_in,
         "units": params.units,
         "unit_scale": params.unit_scale,
-        "vertices": int(len(vr)),
-        "faces": int(real.sum()),
+        "vertices": int(len(verts)),
+        "faces": int((~virtual).sum()),
         "virtual_cap_faces": int(virtual.sum()),
         "open": bool(rims > 0),
         "open_rims": int(rims),
         "watertight_input": bool(rims == 0 and not filled),
         "genus": int(genus),
+        "genus_note": ("genus > 0 is planned (spec §2): the sequence is guided by the volume fraction"
+                       if genus > 0 else None),
         "bodies": 1,
         "volume": float(vol),
-        "area": float(part.face_areas[real].sum()),
-        "bounds": part.bounds.round(6).tolist(),
-        "extents": extents.round(6).tolist(),
-        "orientation": how,
         "repairs": repairs,
-        "warnings": warnings,
     }
-    return Intake(part=part, transform=T, sha256=sha256, report=report)
+    closed = _Closed(verts, faces, virtual, rims, int(genus), sha256, common, list(warnings), params)
+    candidates = _orientation_candidates(verts, faces, virtual, params)
+    first_error = None
+    for k in range(len(candidates)):
+        try:
+            intake = closed.place(candidates, k)
+        except errors.TooLarge as exc:
+            candidates[k]["dropped"] = exc.message
+            first_error = first_error or exc
+            continue
+        return intake
+    raise first_error
+
+
+@dataclass
+class _Closed:
+    """The repaired, closed mesh before orientation, kept so that the pipeline can place the
+    part in each orientation candidate (``orientation = auto``)."""
+
+    verts: np.ndarray
+    faces: np.ndarray
+    virtual: np.ndarray
+    rims: int
+    genus: int
+    sha256: str
+    common: dict
+    warnings: list
+    params: PlanParams
+
+    def place(self, candidates: list[dict], k: int) -> Intake:
+        """The :class:`Intake` of candidate ``k``: rotated, placed on the plate at the origin."""
+        params = self.params
+        rot, how = np.asarray(candidates[k]["rotation"], float), candidates[k]["how"]
+        warnings = list(self.warnings)
+        if how["mode"] == "as_is":
+            warnings.append(f"orientation: {how['reason']}")
+        scale = float(np.max(np.ptp(self.verts, axis=0)))
+        vr = self.verts @ rot.T
+        base_z = vr[:, 2].min()
+        low = vr[:, 2] <= base_z + 1e-6 * scale + 1e-9
+        cx, cy = vr[low, 0].mean(), vr[low, 1].mean()
+        shift = np.array([-cx, -cy, -base_z])
+        vr = vr + shift
+        T = np.eye(4)
+        T[:3, :3] = rot
+        T[:3, 3] = shift
+        extents = np.ptp(vr, axis=0)
+        bv = np.asarray(params.build_volume, float)
+        if np.any(extents > bv + 1e-9):
+            raise errors.TooLarge(
+                f"the part measures {extents[0]:.1f} × {extents[1]:.1f} × {extents[2]:.1f} mm, larger than the build "
+                f"volume {bv[0]:g} × {bv[1]:g} × {bv[2]:g} mm (check the units: now '{params.units}')",
+                extents=extents.round(3).tolist(), build_volume=bv.tolist())
+        size = float(extents.max())
+        if size < 5.0:
+            warnings.append(f"the part is only {size:.3g} mm long: are the units right? (units='{params.units}'; "
+                            "a file in inches or metres needs units=inch or units=m)")
+        elif size > 2000.0:
+            warnings.append(f"the part is {size:.0f} mm long: are the units right? (units='{params.units}')")
+        part = Part(vertices=vr, faces=self.faces, virtual=self.virtual, open_rims=self.rims)
+        part.meta["genus"] = self.genus
+        report = {k_: v for k_, v in self.common.items() if v is not None}
+        report.update({
+            "area": float(part.face_areas[~self.virtual].sum()),
+            "bounds": part.bounds.round(6).tolist(),
+            "extents": extents.round(6).tolist(),
+            "orientation": dict(how, candidate=k),
+            "warnings": warnings,
+        })
+        it = Intake(part=part, transform=T, sha256=self.sha256, report=report)
+        it.candidates = candidates
+        it.candidate = k
+        it._closed = self
+        return it
+
+
+def _drop_debris(mesh: trimesh.Trimesh, labels: np.ndarray, n_bodies: int, repairs: list, warnings: list,
+                 allowed: bool) -> trimesh.Trimesh:
+    """Keep the one body that holds the volume; drop debris, refuse several real bodies.
+
+    A body's volume is taken with its open boundary loops capped (an open vase encloses its
+    volume; a 2-face sliver encloses none). Bodies with less than
+    :data:`DEBRIS_VOLUME_FRACTION` of the total volume are debris: dropped with a warning
+    naming each one (spec §2). Two or more bodies above it are refused, naming them."""
+    vols = np.abs(_body_volumes(mesh.vertices, mesh.faces, labels, n_bodies))
+    faces_per = np.bincount(labels, minlength=n_bodies)
+    total = float(vols.sum())
+    keep = vols >= DEBRIS_VOLUME_FRACTION * max(total, 1e-300)
+    if not keep.any():
+        keep = faces_per == faces_per.max()
+    if keep.sum() > 1:
+        order = np.flatnonzero(keep)[np.argsort(-vols[keep])]
+        desc = [_body_desc(mesh, labels, b, vols[b], int(faces_per[b])) for b in order[:8]]
+        raise errors.SeveralBodies(
+            f"the mesh has {int(keep.sum())} separate bodies that each enclose volume ("
+            + "; ".join(d["text"] for d in desc) + (" …" if keep.sum() > 8 else "")
+            + "): only one body per job is supported: join them into one solid, or submit each as its own job",
+            bodies=int(keep.sum()), faces_per_body=[int(faces_per[b]) for b in order],
+            body_volumes=[float(vols[b]) for b in order], body_list=[{k: v for k, v in d.items() if k != "text"}
+                                                                     for d in desc])
+    dropped = np.flatnonzero(~keep)
+    if not allowed:
+        raise errors.SeveralBodies(f"the mesh has {n_bodies} bodies, {len(dropped)} of them debris enclosing "
+                                   "less than 0.1 % of the volume (enable repair to drop them)", bodies=n_bodies)
+    desc = [_body_desc(mesh, labels, b, vols[b], int(faces_per[b])) for b in dropped[np.argsort(-faces_per[dropped])]]
+    shown = "; ".join(d["text"] for d in desc[:5]) + (f"; and {len(desc) - 5} more" if len(desc) > 5 else "")
+    msg = (f"dropped {len(dropped)} debris bod{'y' if len(dropped) == 1 else 'ies'} enclosing less than "
+           f"{DEBRIS_VOLUME_FRACTION:.1%} of the volume: {shown}")
+    repairs.append({"repair": "dropped_debris", "count": int(len(dropped)), "message": msg,
+                    "bodies": [{k: v for k, v in d.items() if k != "text"} for d in desc[:50]]})
+    warnings.append(msg)
+    mesh.update_faces(keep[labels])
+    mesh.remove_unreferenced_vertices()
+    return mesh
+
+
+def _body_desc(mesh: trimesh.Trimesh, labels: np.ndarray, b: int, vol: float, nf: int) -> dict:
+    pts = mesh.vertices[np.unique(mesh.faces[labels == b])]
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    c = 0.5 * (lo + hi)
+    ext = hi - lo
+    return {"body": int(b), "faces": nf, "volume_mm3": round(float(vol), 6), "centre": c.round(3).tolist(),
+            "extents": ext.round(3).tolist(),
+            "text": f"body {b}: {nf} face{'s' if nf != 1 else ''}, {vol:.4g} mm³, {ext[0]:.3g} × {ext[1]:.3g} × "
+                    f"{ext[2]:.3g} mm at ({c[0]:.3g}, {c[1]:.3g}, {c[2]:.3g})"}
+
+
+def _body_volumes(v: np.ndarray, f: np.ndarray, labels: np.ndarray, n_bodies: int) -> np.ndarray:
+    """(n_bodies,) signed volume of every body, its boundary loops capped by fans (vectorised)."""
+    t = v[f]
+    det = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2]))
+    vol = np.bincount(labels, weights=det, minlength=n_bodies)
+    directed = f[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)
+    owner = np.repeat(np.arange(len(f)), 3)
+    _, inv, cnt = np.unique(_edge_keys(f, len(v)), return_inverse=True, return_counts=True)
+    bmask = cnt[inv.ravel()] == 1
+    if bmask.any():
+        boundary, bbody = directed[bmask], labels[owner[bmask]]
+        nv = len(v)
+        g = coo_matrix((np.ones(len(boundary)), (boundary[:, 0], boundary[:, 1])), shape=(nv, nv))
+        _, lab = connected_components(g, directed=False)
+        _, loop = np.unique(lab[boundary[:, 0]], return_inverse=True)
+        loop = loop.ravel()
+        nl = int(loop.max()) + 1
+        cen = np.stack([np.bincount(loop, weights=v[boundary[:, 0], k], minlength=nl) for k in range(3)], 1)
+        cen /= np.bincount(loop, minlength=nl)[:, None]
+        c, b1, b0 = cen[loop], v[boundary[:, 1]], v[boundary[:, 0]]
+        vol += np.bincount(bbody, weights=np.einsum("ij,ij->i", c, np.cross(b1, b0)), minlength=n_bodies)
+    return vol / 6.0
 
 
 def _repair(mesh: trimesh.Trimesh, repairs: list, allowed: bool) -> trimesh.Trimesh:
@@ -286,6 +397,75 @@ def _close(v: np.ndarray, f: np.ndarray, small: float, allowed: bool):
 def _volume(v: np.ndarray, f: np.ndarray) -> float:
     t = v[f]
     return float(np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum() / 6.0)
+
+
+#: at most this many stable resting faces of the convex hull become orientation candidates
+MAX_HULL_CANDIDATES = 8
+
+
+def _orientation_candidates(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, params: PlanParams) -> list[dict]:
+    """The resting orientations to try, in the order spec §2 gives them.
+
+    ``rotation`` given: that one. ``flat``: the largest flat face-cluster down (or the file's
+    orientation when there is none). ``auto``: the largest flat face-cluster, then the other
+    stable resting faces of the convex hull (trimesh's stable poses, no noise) by the area they
+    rest on, then the file's own orientation; duplicates (same down direction) dropped. Every
+    candidate carries ``screen``: the facets that overhang under a vertical build (plate
+    contact and narrow patches excluded, spec §2 tolerances). Candidates whose screen is empty
+    print with planar layers and no tilt at all, so they are tried first (the least tilt),
+    keeping the order among themselves and among the others."""
+    rot, how = _orientation(v, f, virtual, params)
+    cands = [{"rotation": rot, "how": how}]
+    if params.rotation is None and params.orientation == "auto":
+        mesh = trimesh.Trimesh(v, f, process=False)
+        try:
+            with np.errstate(all="ignore"):
+                poses, _ = trimesh.poses.compute_stable_poses(mesh, n_samples=1, sigma=0.0)
+        except Exception:            # a degenerate hull: no further candidates
+            poses = []
+        hull = []
+        for T in poses:
+            r = np.asarray(T, float)[:3, :3]
+            z = v @ r[2]
+            low = np.abs(z - z.min()) <= 1e-6 * max(float(np.ptp(z)), 1e-9) + 1e-9
+            area = float(mesh.area_faces[low[f].all(axis=1) & ~virtual].sum())
+            hull.append((area, r))
+        hull.sort(key=lambda x: -x[0])
+        for area, r in hull[:MAX_HULL_CANDIDATES]:
+            cands.append({"rotation": r, "how": {"mode": "stable_hull_face", "rest_area": area,
+                                                 "down_in_file": (r.T @ [0.0, 0.0, -1.0]).round(9).tolist()}})
+        cands.append({"rotation": np.eye(3), "how": {"mode": "file", "reason": "the file's own orientation"}})
+        kept: list[dict] = []
+        for c in cands:
+            down = c["rotation"].T @ np.array([0.0, 0.0, -1.0])
+            if all(down @ (k["rotation"].T @ np.array([0.0, 0.0, -1.0])) < 1 - 1e-6 for k in kept):
+                kept.append(c)
+        cands = kept
+    for c in cands:
+        c["screen"] = _screen(v, f, virtual, c["rotation"], params)
+    if len(cands) > 1:
+        cands.sort(key=lambda c: c["screen"]["area_mm2"] > 0)        # stable: the planar ones first
+    return cands
+
+
+def _screen(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, rot: np.ndarray, params: PlanParams) -> dict:
+    """What overhangs when the part, rotated by ``rot``, is printed with horizontal layers:
+    facets facing more than α down, off the plate by more than plate_contact, in patches wider
+    than overhang_feature (spec §2). Its area is what tilt or support must take care of."""
+    from .tolerance import overhang_patches
+    vr = v @ rot.T
+    vr[:, 2] -= vr[:, 2].min()
+    part = Part(vertices=vr, faces=f, virtual=virtual)
+    n = part.face_normals
+    bad = (n[:, 2] < -np.sin(np.radians(params.overhang_angle)) - 1e-6) & ~virtual
+    bad &= part.triangles[:, :, 2].max(axis=1) > params.plate_contact
+    fids = np.flatnonzero(bad)
+    z = np.tile([0.0, 0.0, 1.0], (len(fids), 1))
+    wide = [pt for pt in overhang_patches(part, fids, z, np.zeros(len(fids), np.int64), params.feature_size)
+            if not pt.narrow] if len(fids) <= 200_000 else None
+    if wide is None:
+        return {"area_mm2": float(part.face_areas[fids].sum()), "patches": None}
+    return {"area_mm2": round(float(sum(part.face_areas[pt.faces].sum() for pt in wide)), 6), "patches": len(wide)}
 
 
 def _orientation(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, params: PlanParams):

@@ -27,23 +27,15 @@ def edge_graph(part: Part) -> csr_matrix:
     return g
 
 
-#: mm: how far above z = 0 a downward facet may lie and still rest on the plate
-PLATE_FACE_TOL = 1e-3
-
-
-def plate_faces(part: Part) -> np.ndarray:
-    """(m,) bool: faces lying on the plate (z ≈ 0, facing down): supported by the plate.
-
-    On the plate means every corner within :data:`PLATE_FACE_TOL` (1 µm) of z = 0, or 1e-6 of the
-    part's size if that is larger: a decimated or float32 STL base is flat only to about a
-    micrometre, and a base facet lifted by 0.1 µm is no overhang (it was refused as one, 89.9°
-    below the first layer). ``tools/check_plan.py`` takes |centroid z| < 1e-3 mm."""
-    m = part.meta.get("_plate_faces")
+def plate_faces(part: Part, contact: float) -> np.ndarray:
+    """(m,) bool: faces resting on the plate: every corner within ``contact`` (parameter
+    ``plate_contact``, spec §2 tolerance 1) of z = 0. They take no part in the facet rule
+    (first-layer squish), whatever their normal; ``tools/check_plan.py`` applies the same rule."""
+    key = ("_plate_faces", float(contact))
+    m = part.meta.get(key)
     if m is None:
-        scale = float(np.ptp(part.vertices, axis=0).max())
-        tol = max(PLATE_FACE_TOL, 1e-6 * scale)
-        m = (part.triangles[:, :, 2].max(axis=1) <= tol) & (part.face_normals[:, 2] < -0.99)
-        part.meta["_plate_faces"] = m
+        m = part.triangles[:, :, 2].max(axis=1) <= contact
+        part.meta[key] = m
     return m
 
 
@@ -51,7 +43,7 @@ def neighbourhood(part: Part, origin, normal, threshold: float, s: np.ndarray | 
                   height_tol: float = 1e-6, eligible: np.ndarray | None = None) -> np.ndarray:
     """Indices of the facets in N(S0) for the plane (origin, normal).
 
-    ``eligible`` (m,) bool: the facets that may count (default: real faces not on the plate).
+    ``eligible`` (m,) bool: the facets that may count (default: every real face).
     """
     n = np.asarray(normal, float)
     if s is None:
@@ -61,7 +53,7 @@ def neighbourhood(part: Part, origin, normal, threshold: float, s: np.ndarray | 
     cnt = fa.sum(axis=1)
     cut = np.flatnonzero((cnt > 0) & (cnt < 3))
     if eligible is None:
-        eligible = ~part.virtual & ~plate_faces(part)
+        eligible = ~part.virtual
     if len(cut) == 0:
         return np.zeros(0, np.int64)
     sources = np.unique(part.faces[cut])

@@ -37,11 +37,19 @@ class PlanParams(BaseModel):
     clearance: float = Field(5.0, gt=0, description="retract distance along n before a rotation, mm")
     print_speed: float = Field(20.0, gt=0, description="mm/s")
     travel_speed: float = Field(60.0, gt=0, description="mm/s")
+    plate_contact: float = Field(0.1, ge=0, le=2, description="mm: facets whose corners all lie within this height "
+                                                             "of the plate rest on it (spec §2 tolerances)")
+    overhang_feature: float | None = Field(
+        None, ge=0, le=10, description="mm: overhang patches too narrow to hold a disc of this diameter are "
+                                       "tessellation noise, not overhangs (default R0/4)")
 
     # --- intake ---
     units: Units = Field("mm", description="unit of the file's coordinates")
     rotation: list[float] | None = Field(
         None, description="explicit orientation: [rx, ry, rz] degrees (XYZ Euler) or a 3x3 row-major matrix (9 numbers)")
+    orientation: Literal["auto", "flat"] = Field(
+        "auto", description="auto: try the candidate resting faces and keep the first that plans, least tilt "
+                            "first; flat: the largest flat face down only; an explicit rotation overrides both")
     build_volume: tuple[float, float, float] = Field((500.0, 500.0, 500.0), description="x, y, z extent, mm")
     max_faces: int = Field(2_000_000, gt=0, description="larger meshes are rejected")
     repair: bool = Field(True, description="repair what can be repaired safely (reported)")
@@ -100,6 +108,11 @@ class PlanParams(BaseModel):
         return self.geodesic_threshold if self.geodesic_threshold is not None else self.k_max
 
     @property
+    def feature_size(self) -> float:
+        """overhang_feature, defaulted to R0/4."""
+        return self.overhang_feature if self.overhang_feature is not None else 0.25 * self.nozzle_diameter
+
+    @property
     def unit_scale(self) -> float:
         return UNIT_SCALE[self.units]
 
@@ -107,7 +120,7 @@ class PlanParams(BaseModel):
         """A copy with every defaulted field written out (what artefacts record)."""
         return self.model_copy(update=dict(
             layer_thickness_min=self.k_min, layer_thickness_max=self.k_max,
-            min_wall=self.l_low, geodesic_threshold=self.geodesic_radius))
+            min_wall=self.l_low, geodesic_threshold=self.geodesic_radius, overhang_feature=self.feature_size))
 
     # construction helpers ---------------------------------------------------------
     @classmethod

@@ -19,7 +19,7 @@ from shapely.geometry.base import BaseGeometry
 
 from . import artefacts
 from .constants import SCHEMA_REPORT
-from .errors import PlanError
+from .errors import InfeasibleSequence, PlanError, TooLarge
 from .gcode import write_gcode
 from .hollow import APEX_AREA, HollowResult, hollow_layers
 from .intake import Intake, intake_file
@@ -129,16 +129,10 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         done("intake", t, f"{intake.report['faces']} faces, volume {intake.report['volume']:.1f} mm³"
                           + ("; " + "; ".join(intake.warnings) if intake.warnings else ""))
         files["intake"] = _write(out, "intake", artefacts.intake_doc(intake))
-
-        t = stage("skeleton")
-        sk = extract_skeleton(intake.part, samples=params.skeleton_samples, seed=params.seed)
-        done("skeleton", t, f"single branch, length {sk.length:.1f} mm")
-
-        t = stage("sequence")
-        seq = plan_sequence(intake.part, sk, params, progress=lambda f, m: say("sequence", f, m))
+        intake, sk, seq = _orient_and_sequence(intake, params, stage, done, say, timings)
+        files["intake"] = _write(out, "intake", artefacts.intake_doc(intake))
         layers = seq.layers
         sk = _normalise_t(sk, layers)
-        done("sequence", t, f"{len(layers)} layers")
         files["skeleton"] = _write(out, "skeleton", artefacts.skeleton_doc(sk))
 
         t = stage("verify")
@@ -196,6 +190,84 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
     return PlanResult(intake, sk, layers, hol, report, files)
 
 
+#: orientation = auto tries at most this many candidates (each a skeleton and a sequence)
+MAX_ORIENTATION_TRIES = 6
+
+
+def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, timings: dict):
+    """Skeleton and sequence in the first orientation candidate that plans (spec §2 "Orientation").
+
+    Candidates come from intake in their order (the planar ones first); each gets a skeleton and
+    a sequence; an infeasible sequence moves on to the next. The candidates tried, and why each
+    was kept or dropped, go into the intake report (``orientation_candidates``). When none
+    plans, the first candidate's refusal is raised, naming the others' outcomes."""
+    tried: list[dict] = []
+    first_exc: PlanError | None = None
+    n = len(intake.candidates) or 1
+    t_sk = t_seq = 0.0
+    for k in range(n):
+        entry = {"candidate": k, **_cand_summary(intake.candidates[k] if intake.candidates else None)}
+        if len([e for e in tried if e["outcome"] != "does_not_fit"]) >= MAX_ORIENTATION_TRIES:
+            entry.update(outcome="not_tried", reason=f"only {MAX_ORIENTATION_TRIES} orientations are tried")
+            tried.append(entry)
+            continue
+        try:
+            it = intake.oriented(k)
+        except TooLarge as exc:
+            entry.update(outcome="does_not_fit", reason=exc.message)
+            tried.append(entry)
+            continue
+        label = f"orientation {k + 1}/{n} ({entry['mode']})" if n > 1 else ""
+        t = time.perf_counter()
+        say("skeleton", 0.0, f"started {label}".strip())
+        sk = extract_skeleton(it.part, samples=params.skeleton_samples, seed=params.seed)
+        t_sk += time.perf_counter() - t
+        t = time.perf_counter()
+        say("sequence", 0.0, f"started {label}".strip())
+        try:
+            seq = plan_sequence(it.part, sk, params,
+                                progress=lambda f, m: say("sequence", f, f"{label}: {m}" if label else m))
+        except InfeasibleSequence as exc:
+            t_seq += time.perf_counter() - t
+            entry.update(outcome="refused", code=exc.code, reason=exc.message, layer=exc.details.get("layer"))
+            tried.append(entry)
+            first_exc = first_exc or exc
+            continue
+        t_seq += time.perf_counter() - t
+        tilt = max((math.degrees(math.acos(float(np.clip(L.normal[2], -1, 1)))) for L in seq.layers), default=0.0)
+        entry.update(outcome="kept", layers=len(seq.layers), tilt_max_deg=round(tilt, 4),
+                     reason="the first candidate that plans" + (" (planar layers, no tilt)" if tilt < 1e-6 else ""))
+        tried.append(entry)
+        for j in range(k + 1, n):
+            tried.append({"candidate": j, **_cand_summary(intake.candidates[j]), "outcome": "not_tried",
+                          "reason": "an earlier candidate planned"})
+        it.report["orientation_candidates"] = tried
+        timings["skeleton"] = {"seconds": round(t_sk, 4), "peak_rss_mb": round(_peak_mb(), 1)}
+        say("skeleton", 1.0, f"single branch, length {sk.length:.1f} mm" if sk.guide == "curve" else
+            f"no single-branch skeleton ({sk.info['guide_reason']}): t is the volume fraction")
+        timings["sequence"] = {"seconds": round(t_seq, 4), "peak_rss_mb": round(_peak_mb(), 1),
+                               "orientations_tried": sum(e["outcome"] in ("kept", "refused") for e in tried)}
+        say("sequence", 1.0, f"{len(seq.layers)} layers" + (f", {label}" if label else ""))
+        return it, sk, seq
+    if first_exc is None:
+        raise TooLarge("the part fits the build volume in no orientation tried",
+                       candidates=tried) from None
+    others = "; ".join(f"orientation {e['candidate'] + 1} ({e['mode']}): {e['outcome']}"
+                       + (f" at layer {e['layer']}" if e.get("layer") is not None else "") for e in tried[1:])
+    msg = first_exc.message + (f" [{len(tried)} orientations considered; {others}]" if len(tried) > 1 else "")
+    err = InfeasibleSequence(msg, **first_exc.details, orientation_candidates=tried)
+    raise err
+
+
+def _cand_summary(c: dict | None) -> dict:
+    if c is None:
+        return {"mode": "given"}
+    out = {"mode": c["how"]["mode"], "down_in_file": (np.asarray(c["rotation"]).T @ [0.0, 0.0, -1.0]).round(6).tolist()}
+    if "screen" in c:
+        out["overhang_area_mm2"] = c["screen"]["area_mm2"]
+    return out
+
+
 def _write(out: Path, name: str, doc: dict) -> Path:
     path = out / f"{name}.json"
     artefacts.write_json(path, doc)
@@ -241,6 +313,8 @@ def build_report(intake, sk, layers, params, seq_stats, check, timings, *, hol, 
     hl = hcheck["per_layer"]
     tl = tcheck["per_layer"]
     warnings = list(intake.warnings) + tcheck.get("warnings", [])
+    if hol.stats.get("solid_reason"):
+        warnings.append(hol.stats["solid_reason"])
     return {
         "schema": SCHEMA_REPORT,
         "ok": True,
@@ -248,7 +322,11 @@ def build_report(intake, sk, layers, params, seq_stats, check, timings, *, hol, 
                  "open": intake.report["open"]},
         "warnings": warnings,
         "repairs": intake.report["repairs"],
-        "skeleton": {"length": sk.length, "iterations": sk.info.get("iterations")},
+        "skeleton": {"length": sk.length, "iterations": sk.info.get("iterations"), "guide": sk.guide,
+                     **({"guide_reason": sk.info["guide_reason"]} if "guide_reason" in sk.info else {})},
+        "orientation": {**intake.report.get("orientation", {}),
+                        "candidates": intake.report.get("orientation_candidates", [])},
+        "genus": intake.report.get("genus", 0),
         "sequence": {
             "layers": len(layers),
             "tilt_max_deg": max(tilt) if tilt else 0.0,

@@ -48,6 +48,7 @@ from .params import PlanParams
 from .part import Part
 from .section import PolygonWithHoles, section_area_moments, section_polygons, section_segments
 from .skeleton import Skeleton
+from .tolerance import OverhangLedger
 from .volume import volume_below
 
 ProgressFn = Callable[[float, str], None]
@@ -137,6 +138,9 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     plate = (np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0]), z.copy(), 0.0, 0.0)
     p0, n0, t0, V0 = plate
     layers: list[Layer] = []
+    # the overhanging facets tolerated as tessellation noise so far (spec §2 rule 2)
+    ledger = OverhangLedger(part, p.feature_size)
+    tolerant = [False]
     t_start = time.perf_counter()
     lp_solves = 0
     # anticipation: cone cuts, with a relaxed angle, that earlier layers receive after a later
@@ -171,7 +175,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         bp, below_sums = _band(part, grid, p0, n0, math.inf if final else kmax, math.sqrt(2) * step,
                                BAND_MARGIN)
         h = (bp.vertices - p0) @ n0                        # heights above P0 along n0
-        real_b = ~bp.virtual & ~plate_faces(part)[bp.meta["fid"]]
+        fid_b = bp.meta["fid"]
+        real_b = ~bp.virtual & ~plate_faces(part, p.plate_contact)[fid_b]
         # the section S0 (the plate section is taken just above z = 0)
         lift = tol.plate if i == 0 else 0.0
         seg0 = section_segments(bp, p0 + lift * n0, n0, s=h - lift)
@@ -229,17 +234,23 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 x, y = xy(pts_lo)
                 cuts.add(-np.column_stack([np.ones_like(x), x, y]), -np.full(len(x), kmin / s_factor + eps_k - oh))
 
-        add_band(lo_pts, hi_pts, 1.0, thin=True)
-        add_cone(_dedupe(cone_normals), 1.0)
-        for ms, a_deg in ahead.get(i, []):
-            add_cone(ms, 1.0, math.sin(math.radians(a_deg)))
-        # never build downwards / beyond max_tilt: n·z >= cos(max_tilt)
-        zu, zv, zn = z @ u, z @ v, z @ n0
-        cuts.add(np.array([[0.0, zu, zv]]), np.array([zn - max(cos_tilt, 1e-6)]))
-        # leave at least k_min for a last layer: stay k_min below the top, or take it all
-        if not final and top_v is not None and h_top < kmax + 2 * kmin:
-            x, y = xy(top_v[None, :])
-            cuts.add(np.array([[1.0, x[0], y[0]]]), np.array([h_top - 1.5 * kmin - oh - eps_k]))
+        def fill_cuts(ms: np.ndarray) -> None:
+            """The LP's starting constraints, with the cone of the facet normals ``ms``."""
+            cuts.rows.clear()
+            cuts.rhs.clear()
+            add_band(lo_pts, hi_pts, 1.0, thin=True)
+            add_cone(_dedupe(ms), 1.0)
+            for ms_a, a_deg in ahead.get(i, []):
+                add_cone(ms_a, 1.0, math.sin(math.radians(a_deg)))
+            # never build downwards / beyond max_tilt: n·z >= cos(max_tilt)
+            zu, zv, zn = z @ u, z @ v, z @ n0
+            cuts.add(np.array([[0.0, zu, zv]]), np.array([zn - max(cos_tilt, 1e-6)]))
+            # leave at least k_min for a last layer: stay k_min below the top, or take it all
+            if not final and top_v is not None and h_top < kmax + 2 * kmin:
+                x, y = xy(top_v[None, :])
+                cuts.add(np.array([[1.0, x[0], y[0]]]), np.array([h_top - 1.5 * kmin - oh - eps_k]))
+
+        fill_cuts(cone_normals)
 
         objective = -np.array([area0, mom0[0] - area0 * ((o - p0) @ u), mom0[1] - area0 * ((o - p0) @ v)])
         bounds = [(None, None), (-step, step), (-step, step)]
@@ -285,54 +296,83 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 idx = idx[np.isfinite(d_near)]
             dots = bp.face_normals[idx] @ n
             bad_f = dots < -sin_eff + 0.5 * tol.cone
+            noise = np.zeros(0, np.int64)
+            if tolerant[0] and bad_f.any():
+                # spec §2 rule 2: overhanging facets that form, with those of the layers before, only
+                # patches narrower than overhang_feature are tessellation noise
+                cand = idx[bad_f]
+                narrow = ledger.narrow(fid_b[cand], n)
+                noise = cand[narrow]
+                bad_f[np.flatnonzero(bad_f)[narrow]] = False
             # the previous section must lie below P (planes do not cross in the part)
             above0 = ((seg0.edge_points - q) @ n) >= 0 if i > 0 else np.zeros(len(seg0.edge_points), bool)
             ok = not (bad_hi.any() or bad_lo.any() or bad_f.any() or above0.any())
             return ok, dict(segP=segP, sP=sP, k=k, dots=dots, pts=pts, bad_hi=bad_hi, bad_lo=bad_lo,
-                            bad_f=idx[bad_f], above0=above0, s_fac=s_fac)
+                            bad_f=idx[bad_f], noise=noise, above0=above0, s_fac=s_fac)
 
         accepted = None
-        x_last = None
         flagged: list[np.ndarray] = []
-        for it in range(12):
-            A, b = cuts.matrices()
-            if final:
-                x = _final_plane(A, b, bounds)
-            else:
-                res = linprog(objective, A_ub=A, b_ub=b, bounds=bounds, method="highs")
-                x = res.x if res.status == 0 else None
-            lp_solves += 1
-            if x is None:
+        noise_b = np.zeros(0, np.int64)           # local ids of cone facets set aside as noise
+        tolerant[0] = False
+        cone_ms = cone_normals
+        for attempt in range(2):
+            if attempt == 1:
+                # nothing passed the strict check (every overhanging facet a violation): try again
+                # with the feature-size tolerance, if some facet in the way is tessellation noise
+                cand = nb[(cone_normals @ n0) < -sin_eff + 0.5 * tol.cone]
+                cand = np.unique(np.concatenate([cand] + flagged)) if flagged else cand
+                if not len(cand):
+                    break
+                narrow = ledger.narrow(fid_b[cand], n0)
+                if not narrow.any():
+                    break
+                noise_b = cand[narrow]
+                tolerant[0] = True
+                cone_ms = bp.face_normals[np.setdiff1d(nb, noise_b)]
+                fill_cuts(cone_ms)
+            x_last = None
+            for it in range(12):
+                A, b = cuts.matrices()
+                if final:
+                    x = _final_plane(A, b, bounds)
+                else:
+                    res = linprog(objective, A_ub=A, b_ub=b, bounds=bounds, method="highs")
+                    x = res.x if res.status == 0 else None
+                lp_solves += 1
+                if x is None:
+                    break
+                x_last = x
+                q, n = plane_of(x)
+                ok, d = exact(q, n)
+                if d is None:
+                    break
+                if ok:
+                    accepted = (q, n, d, it + 1)
+                    break
+                if final and (d["bad_hi"].any() or d["bad_lo"].any()) and not len(d["bad_f"]):
+                    k = d["k"]
+                    raise InfeasibleSequence(
+                        f"layer {i}: the last layer over the top would be {k.min():.3f}–{k.max():.3f} mm thick, outside "
+                        f"[{kmin:g}, {kmax:g}] mm", layer=i, k_min=float(k.min()), k_max=float(k.max()))
+                add_band(d["pts"][d["bad_lo"]], d["pts"][d["bad_hi"]], d["s_fac"])
+                if len(d["bad_f"]):
+                    flagged.append(d["bad_f"])
+                    add_cone(bp.face_normals[d["bad_f"]], d["s_fac"])
+                if d["above0"].any():
+                    add_band(seg0.edge_points[d["above0"]], np.zeros((0, 3)), d["s_fac"])
+            if accepted is None and not final:
+                # the facets a layer deposits depend on where its plane lies (a thin slot can be
+                # crossed in one layer but not entered): scan the offset at search_tolerance steps
+                accepted = _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, p.search_tolerance,
+                                         cone_ms, alpha_eff, step)
+                lp_solves += 1
+            if accepted is not None:
                 break
-            x_last = x
-            q, n = plane_of(x)
-            ok, d = exact(q, n)
-            if d is None:
-                break
-            if ok:
-                accepted = (q, n, d, it + 1)
-                break
-            if final and (d["bad_hi"].any() or d["bad_lo"].any()) and not len(d["bad_f"]):
-                k = d["k"]
-                raise InfeasibleSequence(
-                    f"layer {i}: the last layer over the top would be {k.min():.3f}–{k.max():.3f} mm thick, outside "
-                    f"[{kmin:g}, {kmax:g}] mm", layer=i, k_min=float(k.min()), k_max=float(k.max()))
-            add_band(d["pts"][d["bad_lo"]], d["pts"][d["bad_hi"]], d["s_fac"])
-            if len(d["bad_f"]):
-                flagged.append(d["bad_f"])
-                add_cone(bp.face_normals[d["bad_f"]], d["s_fac"])
-            if d["above0"].any():
-                add_band(seg0.edge_points[d["above0"]], np.zeros((0, 3)), d["s_fac"])
-        if accepted is None and not final:
-            # the facets a layer deposits depend on where its plane lies (a thin slot can be
-            # crossed in one layer but not entered): scan the offset at search_tolerance steps
-            accepted = _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, p.search_tolerance,
-                                     cone_normals, alpha_eff, step)
-            lp_solves += 1
         if accepted is None:
             extra = np.unique(np.concatenate(flagged)) if flagged else np.zeros(0, np.int64)
-            err = _infeasible(i, bp, p0, n0, np.concatenate([nb, extra]), alpha_eff, kmin, kmax, lo_pts, hi_pts)
-            blocking = [(_dedupe(bp.face_normals[np.concatenate([nb, extra])]), alpha_eff)] + ahead.get(i, [])
+            in_way = np.setdiff1d(np.concatenate([nb, extra]), noise_b)
+            err = _infeasible(i, bp, p0, n0, in_way, alpha_eff, kmin, kmax, lo_pts, hi_pts)
+            blocking = [(_dedupe(bp.face_normals[in_way]), alpha_eff)] + ahead.get(i, [])
             # a bend that turns faster than the band allows can be anticipated; a ledge cannot
             if (err.details.get("reason") == "tilt_exceeds_band" and i > 0 and backtracks < MAX_BACKTRACKS
                     and err.details["tilt_needed_deg"] <= BACKTRACK_MAX_RATIO * err.details["tilt_allowed_deg"]):
@@ -341,6 +381,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 back = _backtrack(ahead, i, blocking, err.details["tilt_needed_deg"],
                                   err.details["tilt_allowed_deg"], fails[i] - 1)
                 del layers[i - back:]
+                ledger.truncate(len(layers))
                 p0, n0, t0, V0 = _state_after(layers, plate)
                 if progress is not None:
                     progress(height_fraction(p0),
@@ -362,6 +403,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 for j in range(i - back, i + STEER_AFTER):
                     hint[j] = cand[k_try]
                 del layers[i - back:]
+                ledger.truncate(len(layers))
                 p0, n0, t0, V0 = _state_after(layers, plate)
                 if progress is not None:
                     progress(height_fraction(p0),
@@ -379,20 +421,29 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         segP, k, dots = d["segP"], d["k"], d["dots"]
         pts_sec = segP.edge_points
         span_prev = float(np.ptp(pts_sec @ np.column_stack([u, v]), axis=0).max()) if len(pts_sec) else None
-        t = skeleton.first_crossing(q, n, t0)
-        if t is None or t <= t0:
-            t = t0 + 1e-6
+        if skeleton.guide == "volume":
+            # no single-branch skeleton: t is the volume fraction below the plane (spec §2)
             origin = q
+            V = (below_sums[0] - origin @ below_sums[1]) / 6.0 + volume_below(bp, origin, n)
+            t = max(V / part.volume, t0 + 1e-9)
         else:
-            origin = skeleton(t)[0]
-            origin = origin - ((origin - q) @ n) * n
-        V = (below_sums[0] - origin @ below_sums[1]) / 6.0 + volume_below(bp, origin, n)
+            t = skeleton.first_crossing(q, n, t0)
+            if t is None or t <= t0:
+                t = t0 + 1e-6
+                origin = q
+            else:
+                origin = skeleton(t)[0]
+                origin = origin - ((origin - q) @ n) * n
+            V = (below_sums[0] - origin @ below_sums[1]) / 6.0 + volume_below(bp, origin, n)
         polys, _ = section_polygons(bp, origin, n)
         worst = float(np.degrees(np.arcsin(np.clip(-dots.min(), -1, 1))) - p.overhang_angle) if len(dots) else -90.0
         layer = Layer(index=i, t=float(t), origin=origin, normal=n, k_min=float(k.min()), k_max=float(k.max()),
                       volume=float(V - V0), polygons=polys, cone_ok=bool(len(dots) == 0 or dots.min() >= -sin_alpha),
                       overhang_worst_deg=worst, iterations=iters, extras={"V_below": V})
         layers.append(layer)
+        if len(d["noise"]):
+            ledger.commit(fid_b[d["noise"]], n, i)
+            layer.extras["noise_facets"] = int(len(d["noise"]))
         if progress is not None:
             frac = height_fraction(origin)
             progress(frac, f"layer {i}: t={t:.4f} tilt={math.degrees(math.acos(np.clip(n[2], -1, 1))):.2f}° "

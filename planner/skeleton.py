@@ -9,9 +9,11 @@ Stages (see ``shared/notes/laplacian-contraction.md`` for the parameters' proven
    shrinkage of each ring; stop when the mean ring size stalls;
 4. farthest-point sampling (ball radius 2 % of the diagonal), nodes joined where the rings
    of their points connect, minimum spanning tree, pruning of short leaf spurs;
-5. a single branch is required (more are reported with their count); the path from the
-   plate upwards is smoothed, fitted with a cubic B-spline, extended along its end tangents
+5. with a single branch, the path from the plate upwards is smoothed, fitted with a cubic
+   B-spline, extended along its end tangents
    to the plate and to the part's surface, and parametrised by arc length, t ∈ [0, 1].
+   The skeleton is a guide, not a gate (spec §2): with several branches, genus > 0, a squat
+   part or a failed contraction, t is the volume fraction below the plane (``guide="volume"``).
 
 Units: millimetres, plate frame. D(0) lies on the plate (z = 0).
 """
@@ -47,6 +49,10 @@ class Skeleton:
     length: float
     tck: object = None
     info: dict = field(default_factory=dict)
+    #: ``"curve"``: the planes are placed along D(t) (paper §4.1); ``"volume"``: the skeleton is
+    #: only a guide (its points are the principal axis, for reports), and t is the volume fraction
+    #: below the plane (spec §2: genus > 0, several branches, a failed contraction, a squat part)
+    guide: str = "curve"
 
     def __call__(self, t) -> np.ndarray:
         t = np.atleast_1d(np.asarray(t, float))
@@ -81,12 +87,38 @@ SQUAT_RATIO = 0.5
 
 
 def extract_skeleton(part: Part, samples: int = 2000, seed: int = 0) -> Skeleton:
+    """D(t) where the contraction gives one branch; otherwise a volume-fraction guide.
+
+    The skeleton is a guide, not a gate (spec §2): a part of genus > 0, a squat part, a part
+    whose skeleton branches and a part whose contraction falls apart all get a skeleton with
+    ``guide = "volume"`` (t = V(P)/V(Ω)), and ``info["guide_reason"]`` says which case applied."""
     ext = np.ptp(part.vertices, axis=0)
+    genus = int(part.meta.get("genus", 0))
+    if genus > 0:
+        return _volume_guide(part, f"genus {genus}: a curve skeleton does not describe a part with "
+                                   f"{'a through-hole' if genus == 1 else f'{genus} through-holes'}", {"genus": genus})
     if ext[2] < SQUAT_RATIO * min(ext[0], ext[1]):
-        # a slab or disc has no curve skeleton (the contraction yields a sheet): use the vertical axis
-        info = {"fallback": f"squat part (height {ext[2]:.1f} mm < {SQUAT_RATIO:g} × width): vertical principal "
-                            "axis used, no branch analysis"}
-        return _finish(part, _principal_axis(part), radius_mm=0.02 * float(np.linalg.norm(ext)), info=info)
+        # a slab or disc has no curve skeleton (the contraction yields a sheet)
+        return _volume_guide(part, f"squat part (height {ext[2]:.1f} mm < {SQUAT_RATIO:g} × width)", {})
+    try:
+        return _contracted(part, samples, seed)
+    except MultiBranch as exc:
+        return _volume_guide(part, exc.message.split(";")[0], dict(exc.details, branched=True))
+    except SkeletonError as exc:
+        return _volume_guide(part, f"the contraction failed ({exc.message})", {})
+
+
+def _volume_guide(part: Part, reason: str, info: dict) -> Skeleton:
+    """The guide used without a single-branch skeleton: the principal axis for reports, t by volume."""
+    info = dict(info, guide="volume_fraction", guide_reason=reason,
+                fallback=f"{reason}: t is the volume fraction below the plane")
+    sk = _finish(part, _principal_axis(part), radius_mm=0.02 * float(np.linalg.norm(np.ptp(part.vertices, axis=0))),
+                 info=info)
+    sk.guide = "volume"
+    return sk
+
+
+def _contracted(part: Part, samples: int, seed: int) -> Skeleton:
     mesh = part.to_trimesh(real_only=False)
     pts, _ = trimesh.sample.sample_surface_even(mesh, samples, seed=seed)
     if len(pts) < 0.5 * samples:
@@ -109,8 +141,8 @@ def extract_skeleton(part: Part, samples: int = 2000, seed: int = 0) -> Skeleton
             "nodes": int(len(nodes)), "leaves": int(leaves), "junctions": int(junctions)}
     if branches > 1:
         raise MultiBranch(
-            f"the skeleton has {branches} branches ({leaves} ends, {junctions} junction(s)); only single-branch "
-            "parts are supported for now (the paper's stated limitation)", branches=int(branches),
+            f"the skeleton has {branches} branches ({leaves} ends, {junctions} junction(s)); the planes follow "
+            "the volume fraction instead of a curve", branches=int(branches),
             ends=int(leaves), junctions=int(junctions))
     try:
         path = _longest_path(tree, nodes)

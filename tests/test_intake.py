@@ -111,23 +111,50 @@ def test_repairs_are_reported():
     assert it.report["volume"] == pytest.approx(1000.0)
 
 
-def test_shared_rejections():
-    with pytest.raises(errors.NonZeroGenus) as e:
-        intake_file(str(shared_mesh("public/torus.STL")), PlanParams(units="inch"))
-    assert e.value.details["genus"] == 1 and "genus 1" in e.value.message
-    with pytest.raises(errors.NonZeroGenus):
-        intake_file(str(shared_mesh("public/featuretype.STL")))
+def test_shared_rejections_and_genus_reported():
+    # genus > 0 is no reason to refuse (spec §2): intake reports it
+    it = intake_file(str(shared_mesh("public/torus.STL")), PlanParams(units="inch"))
+    assert it.report["genus"] == 1 and it.part.meta["genus"] == 1
+    assert intake_file(str(shared_mesh("public/featuretype.STL"))).report["genus"] > 0
     with pytest.raises(errors.SeveralBodies) as e:
         intake_file(str(shared_mesh("public/teapot.stl")))
     assert "4 separate bodies" in e.value.message
+    # every body is named with its size
+    assert len(e.value.details["body_list"]) == 4 and all(b["volume_mm3"] > 0 for b in e.value.details["body_list"])
+    assert "mm³" in e.value.message
 
 
-def test_multi_branch_rejected_with_count():
+def test_multi_branch_is_guided_by_volume_fraction():
     it = intake_file(str(shared_mesh("peer/branches_70_closed_low_res.stl")))
-    with pytest.raises(errors.MultiBranch) as e:
-        extract_skeleton(it.part)
-    assert e.value.details["branches"] > 1
-    assert f"{e.value.details['branches']} branches" in e.value.message
+    sk = extract_skeleton(it.part)
+    assert sk.guide == "volume" and sk.info["branches"] > 1
+    assert f"{sk.info['branches']} branches" in sk.info["guide_reason"]
+
+
+def test_genus_part_gets_volume_guide():
+    ring = trimesh.creation.annulus(r_min=6.0, r_max=10.0, height=12.0, sections=48)
+    it = intake_bytes(_stl(ring), "ring.stl")
+    assert it.report["genus"] == 1
+    sk = extract_skeleton(it.part)
+    assert sk.guide == "volume" and "genus 1" in sk.info["guide_reason"]
+
+
+def test_debris_bodies_dropped_with_a_warning_real_bodies_refused():
+    col = trimesh.creation.cylinder(radius=8.0, height=30.0, sections=48)
+    sliver = trimesh.Trimesh([[40, 0, 0], [41, 0, 0], [40, 1, 0], [40.5, 0.5, 0.01]], [[0, 1, 2], [0, 2, 1]],
+                             process=False)                        # an open 2-face sliver: no volume
+    crumb = trimesh.creation.box((0.3, 0.3, 0.3))                  # 0.027 mm³ of 6 000: debris
+    crumb.apply_translation([-30, 0, 0])
+    it = intake_bytes(_stl(trimesh.util.concatenate([col, sliver, crumb])), "c.stl")
+    assert it.report["volume"] == pytest.approx(col.volume, rel=1e-6)
+    rep = [r for r in it.report["repairs"] if r["repair"] == "dropped_debris"][0]
+    assert rep["count"] == 2 and len(rep["bodies"]) == 2
+    assert any("debris" in w for w in it.warnings)
+    second = trimesh.creation.box((5, 5, 5))
+    second.apply_translation([30, 0, 0])
+    with pytest.raises(errors.SeveralBodies) as e:
+        intake_bytes(_stl(trimesh.util.concatenate([col, second])), "two.stl")
+    assert e.value.details["bodies"] == 2 and "125 mm³" in e.value.message
 
 
 @pytest.mark.parametrize("content,name,code", [
@@ -149,9 +176,7 @@ def test_cli_bad_input_has_no_traceback(tmp_path, content, name, code):
 
 
 @pytest.mark.parametrize("name,code,words", [
-    ("public/torus.STL", "mesh_genus", "genus 1"),
     ("public/teapot.stl", "mesh_several_bodies", "bodies"),
-    ("peer/branches_70_closed_low_res.stl", "skeleton_multi_branch", "branches"),
 ])
 def test_cli_shared_rejections_have_no_traceback(tmp_path, name, code, words):
     r = subprocess.run([sys.executable, "-m", "service.cli", "plan", str(shared_mesh(name)), "--out",

@@ -1,0 +1,159 @@
+"""The feature-size tolerance of the facet rule (spec §2 "Tolerances", rule 2).
+
+The facets that break the facet rule for the layer that deposits them are grouped into
+edge-connected patches, over all layers; a patch is an overhang only when its projection
+along the depositing layers' normals contains a disc of diameter ``overhang_feature``.
+Narrower patches (sliver facets of a decimated mesh, a 0.02 mm ledge, scan noise) are
+tessellation noise. ``tools/check_plan.py`` applies the same rule; the planner applies it
+twice: incrementally while it builds the sequence (:class:`OverhangLedger`, so a layer may
+deposit noise but never a real overhang) and over the finished plan (:func:`overhang_patches`,
+in :mod:`planner.verify`).
+
+The projection of a patch: every facet's corners are moved along its layer's normal onto
+the plane through the first corner of the patch's lowest-numbered facet, normal to that
+facet's layer normal; the triangles are united (shapely) and shrunk by half the feature size:
+an empty result means no disc of that diameter fits.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from scipy.sparse import coo_matrix, csr_matrix
+from scipy.sparse.csgraph import connected_components
+
+from .frames import plane_frame
+from .part import Part
+
+
+def face_adjacency(part: Part) -> csr_matrix:
+    """(m, m) CSR: real faces sharing an edge (virtual cap faces are not surface)."""
+    adj = part.meta.get("_face_adj")
+    if adj is None:
+        fe = part.face_edges.ravel()
+        owner = np.repeat(np.arange(len(part.faces)), 3)
+        real = ~part.virtual[owner]
+        fe, owner = fe[real], owner[real]
+        order = np.argsort(fe, kind="stable")
+        fe, owner = fe[order], owner[order]
+        pair = np.flatnonzero(fe[1:] == fe[:-1])        # manifold: an edge has at most two faces
+        a, b = owner[pair], owner[pair + 1]
+        m = len(part.faces)
+        adj = coo_matrix((np.ones(2 * len(a), bool), (np.r_[a, b], np.r_[b, a])), shape=(m, m)).tocsr()
+        part.meta["_face_adj"] = adj
+    return adj
+
+
+def patch_is_narrow(tri: np.ndarray, normals: np.ndarray, feature: float) -> bool:
+    """True when the patch ``tri`` (k, 3, 3), deposited under layer normals ``normals`` (k, 3),
+    holds no disc of diameter ``feature`` in its projection (see the module's docstring)."""
+    if feature <= 0:
+        return False
+    ref = normals[0] / np.linalg.norm(normals[0])
+    u, v = plane_frame(ref)
+    h = ((tri - tri[0, 0]) @ ref) / (normals @ ref)[:, None]
+    p = tri - h[:, :, None] * normals[:, None, :]
+    xy = np.stack([p @ u, p @ v], axis=-1)
+    # a quick bound first: a patch whose projected extent is below the feature cannot hold it
+    ext = xy.reshape(-1, 2)
+    if np.ptp(ext, axis=0).min() < feature:
+        return True
+    polys = shapely.polygons(np.concatenate([xy, xy[:, :1]], axis=1))
+    polys = polys[shapely.area(polys) > 0]
+    if not len(polys):
+        return True
+    region = shapely.union_all(shapely.make_valid(polys))
+    return bool(region.buffer(-0.5 * feature).is_empty)
+
+
+@dataclass
+class Patch:
+    faces: np.ndarray            # global face indices
+    layers: np.ndarray           # depositing layer of each face
+    narrow: bool
+
+    def describe(self, part: Part) -> dict:
+        tri = part.triangles[self.faces]
+        lo, hi = tri.reshape(-1, 3).min(axis=0), tri.reshape(-1, 3).max(axis=0)
+        return {"faces": int(len(self.faces)), "centre": (0.5 * (lo + hi)).round(3).tolist(),
+                "extents": (hi - lo).round(3).tolist(), "area_mm2": float(part.face_areas[self.faces].sum()),
+                "layers": [int(self.layers.min()), int(self.layers.max())]}
+
+
+def overhang_patches(part: Part, faces: np.ndarray, normals: np.ndarray, layers: np.ndarray,
+                     feature: float) -> list[Patch]:
+    """Group the overhanging ``faces`` (with their layers' ``normals`` and ``layers``) into
+    edge-connected patches and classify each as narrow (noise) or a real overhang."""
+    faces = np.asarray(faces, np.int64)
+    if not len(faces):
+        return []
+    order = np.argsort(faces)
+    faces, normals, layers = faces[order], np.asarray(normals)[order], np.asarray(layers)[order]
+    sub = face_adjacency(part)[faces][:, faces]
+    _, label = connected_components(sub, directed=False)
+    out = []
+    for c in np.unique(label):
+        sel = np.flatnonzero(label == c)          # ascending: the patch's lowest-numbered face first
+        fs = faces[sel]
+        out.append(Patch(faces=fs, layers=layers[sel],
+                         narrow=patch_is_narrow(part.triangles[fs], normals[sel], feature)))
+    return out
+
+
+class OverhangLedger:
+    """The facets that broke the facet rule in the layers emitted so far, with their layers'
+    normals: a new layer may deposit overhanging facets only where, together with these, they
+    form patches too narrow for ``feature`` (spec §2 rule 2, taken over all layers)."""
+
+    def __init__(self, part: Part, feature: float) -> None:
+        self.part = part
+        self.feature = float(feature)
+        self.normal = np.zeros((len(part.faces), 3))
+        self.layer = np.full(len(part.faces), -1, np.int64)
+        self.has = np.zeros(len(part.faces), bool)
+        self.count = 0
+
+    def narrow(self, fids: np.ndarray, n: np.ndarray) -> np.ndarray:
+        """(k,) bool for the global faces ``fids`` deposited under ``n``: True where the patch
+        each belongs to (with the ledger's faces) is narrow, i.e. tessellation noise."""
+        orig = np.asarray(fids, np.int64)
+        fids = np.unique(orig)
+        if not len(fids) or self.feature <= 0:
+            return np.zeros(len(orig), bool)
+        adj = face_adjacency(self.part)
+        member = self.has.copy()
+        member[fids] = True
+        # the ledger's faces reachable from the new ones through overhanging faces
+        seen = np.zeros(len(member), bool)
+        seen[fids] = True
+        front = fids
+        while len(front):
+            nb = adj[front].indices
+            nb = nb[member[nb] & ~seen[nb]]
+            nb = np.unique(nb)
+            seen[nb] = True
+            front = nb
+        allf = np.flatnonzero(seen)
+        normals = np.where(np.isin(allf, fids)[:, None], n[None, :], self.normal[allf])
+        patches = overhang_patches(self.part, allf, normals, np.zeros(len(allf), np.int64), self.feature)
+        narrow_face = np.zeros(len(member), bool)
+        for pt in patches:
+            if pt.narrow:
+                narrow_face[pt.faces] = True
+        return narrow_face[orig]
+
+    def commit(self, fids: np.ndarray, n: np.ndarray, layer: int) -> None:
+        fids = np.asarray(fids, np.int64)
+        if len(fids):
+            self.has[fids] = True
+            self.normal[fids] = n
+            self.layer[fids] = layer
+            self.count = int(self.has.sum())
+
+    def truncate(self, n_layers: int) -> None:
+        """Forget the faces of layers ``>= n_layers`` (the sequence stepped back)."""
+        drop = self.layer >= n_layers
+        self.has[drop] = False
+        self.layer[drop] = -1
+        self.count = int(self.has.sum())
