@@ -15,15 +15,19 @@ import numpy as np
 import trimesh
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
 from . import errors
 from .mesh_io import RawMesh, read_mesh, read_mesh_bytes
 from .params import PlanParams
+from .constants import tol
 from .part import Part
 
 #: boundary loops shorter than this fraction of the bounding-box diagonal are holes to fill
 SMALL_HOLE_FRACTION = 0.05
+#: vertices closer than this fraction of the part's size (or tol.merge) are one vertex
+WELD_RELATIVE = 1e-7
 #: bodies enclosing less than this fraction of the total volume are debris (dropped, spec §2)
 DEBRIS_VOLUME_FRACTION = 1e-3
 #: a base candidate must cover at least this fraction of the surface
@@ -358,7 +362,24 @@ def _weld(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
     gid = np.cumsum(new) - 1
     remap = np.empty(len(v), np.int64)
     remap[order] = gid
-    return trimesh.Trimesh(sv[new], remap[mesh.faces], process=False, validate=False)
+    uv = sv[new]
+    # then vertices closer than the merge tolerance (float32 exports scatter one corner over a
+    # few nearby coordinates, which leaves slits that open the surface)
+    if len(uv) > 1:
+        scale = float(np.ptp(uv, axis=0).max())
+        radius = max(tol.merge, WELD_RELATIVE * scale)
+        pairs = cKDTree(uv).query_pairs(radius, output_type="ndarray")
+        if len(pairs):
+            g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(uv), len(uv)))
+            _, lab = connected_components(g, directed=False)
+            first = np.full(lab.max() + 1, -1)
+            first[lab[::-1]] = np.arange(len(uv))[::-1]         # each cluster keeps its first vertex
+            keep = np.unique(first)
+            pos = np.full(len(uv), -1)
+            pos[keep] = np.arange(len(keep))
+            remap = pos[first[lab]][remap]
+            uv = uv[keep]
+    return trimesh.Trimesh(uv, remap[mesh.faces], process=False, validate=False)
 
 
 def _close(v: np.ndarray, f: np.ndarray, small: float, allowed: bool):
