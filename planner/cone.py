@@ -21,9 +21,20 @@ class SupportCone:
     normals: np.ndarray          # (k, 3) unit facet normals
     alpha_deg: float             # effective self-supporting angle (α minus any margin)
 
+    #: per-cap bounds (m·b >= bound); default -sin α for every cap
+    bounds: np.ndarray | None = None
+
     def __post_init__(self) -> None:
         self.normals = np.asarray(self.normals, dtype=np.float64).reshape(-1, 3)
-        self.bound = -np.sin(np.radians(self.alpha_deg))
+        if self.bounds is None:
+            self.bound = -np.sin(np.radians(self.alpha_deg))
+        else:
+            self.bound = np.asarray(self.bounds, float).reshape(-1)
+
+    @classmethod
+    def from_caps(cls, normals: np.ndarray, bounds: np.ndarray) -> SupportCone:
+        """Caps m_i·b >= bounds_i with their own bounds (facet caps and reach constraints)."""
+        return cls(np.asarray(normals, float).reshape(-1, 3), 0.0, bounds=np.asarray(bounds, float).reshape(-1))
 
     @classmethod
     def from_facets(cls, normals: np.ndarray, alpha_deg: float, margin_deg: float = 0.0) -> SupportCone:
@@ -55,13 +66,14 @@ class SupportCone:
         if self.contains(t, tol=-margin):
             return t
         m = self.normals
-        rhs = self.bound + margin
+        rhs = np.broadcast_to(self.bound + margin, (len(m),))
         # only caps whose boundary lies within 90° of the target can bind near it
-        rel = m[(m @ t) < rhs + 1.0]
-        if not len(rel):
-            rel = m
-        cons = [{"type": "ineq", "fun": lambda x: rel @ x - rhs * np.linalg.norm(x),
-                 "jac": lambda x: rel - rhs * np.outer(np.ones(len(rel)), x / np.linalg.norm(x))},
+        sel = (m @ t) < rhs + 1.0
+        if not sel.any():
+            sel = np.ones(len(m), bool)
+        rel, rhs_rel = m[sel], rhs[sel]
+        cons = [{"type": "ineq", "fun": lambda x: rel @ x - rhs_rel * np.linalg.norm(x),
+                 "jac": lambda x: rel - np.outer(rhs_rel, x / np.linalg.norm(x))},
                 {"type": "eq", "fun": lambda x: np.array([x @ x - 1.0]), "jac": lambda x: 2 * x[None, :]}]
         best = None
         starts = [t]

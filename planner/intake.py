@@ -19,9 +19,9 @@ from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
 from . import errors
+from .constants import tol
 from .mesh_io import RawMesh, read_mesh, read_mesh_bytes
 from .params import PlanParams
-from .constants import tol
 from .part import Part
 
 #: boundary loops shorter than this fraction of the bounding-box diagonal are holes to fill

@@ -299,7 +299,7 @@ def _normalise_t(sk: Skeleton, layers: list[Layer]) -> Skeleton:
     info = dict(sk.info, tip_t=float(1.0 / t_last) if t_last > 1 else 1.0,
                 note="t in (tip_t, 1] lies on the straight extension of the skeleton past the part's tip"
                 if t_last > 1 else "the last layer crosses the skeleton before its tip")
-    return Skeleton(points=pts, t=tt, length=sk.length * t_last, tck=sk.tck, info=info)
+    return Skeleton(points=pts, t=tt, length=sk.length * t_last, tck=sk.tck, info=info, guide=sk.guide)
 
 
 def build_report(intake, sk, layers, params, seq_stats, check, timings, *, hol, hcheck, tp, tcheck,

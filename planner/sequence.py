@@ -54,7 +54,7 @@ from .volume import volume_below
 ProgressFn = Callable[[float, str], None]
 
 #: how often a plan may step back to tilt earlier before it gives up
-MAX_BACKTRACKS = 60
+MAX_BACKTRACKS = 240
 #: steering: how many layers before a blocked one are re-planned, and for how many after it
 STEER_BACK = 6
 STEER_AFTER = 8
@@ -143,8 +143,9 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     tolerant = [False]
     t_start = time.perf_counter()
     lp_solves = 0
-    # anticipation: cone cuts, with a relaxed angle, that earlier layers receive after a later
-    # layer found it could not tilt fast enough (see _backtrack)
+    # look-ahead (spec §2): when a layer finds it cannot tilt fast enough to the direction d its
+    # facets need, the layers before it get "reach" constraints n·d >= cos(k·δ) (layer i-k at most
+    # k per-layer tilts δ from d: the backward reachability of d), see _reach_back
     ahead: dict[int, list[tuple[np.ndarray, float]]] = {}
     backtracks = 0
     fails: dict[int, int] = {}
@@ -240,8 +241,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             cuts.rhs.clear()
             add_band(lo_pts, hi_pts, 1.0, thin=True)
             add_cone(_dedupe(ms), 1.0)
-            for ms_a, a_deg in ahead.get(i, []):
-                add_cone(ms_a, 1.0, math.sin(math.radians(a_deg)))
+            for d_a, cos_a in ahead.get(i, []):
+                add_cone(d_a[None, :], 1.0, -cos_a)
             # never build downwards / beyond max_tilt: n·z >= cos(max_tilt)
             zu, zv, zn = z @ u, z @ v, z @ n0
             cuts.add(np.array([[0.0, zu, zv]]), np.array([zn - max(cos_tilt, 1e-6)]))
@@ -306,9 +307,11 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 bad_f[np.flatnonzero(bad_f)[narrow]] = False
             # the previous section must lie below P (planes do not cross in the part)
             above0 = ((seg0.edge_points - q) @ n) >= 0 if i > 0 else np.zeros(len(seg0.edge_points), bool)
-            ok = not (bad_hi.any() or bad_lo.any() or bad_f.any() or above0.any())
+            # the look-ahead's reach constraints of this layer
+            bad_reach = [(d_a, c_a) for d_a, c_a in ahead.get(i, []) if float(n @ d_a) < c_a - 1e-9]
+            ok = not (bad_hi.any() or bad_lo.any() or bad_f.any() or above0.any() or bad_reach)
             return ok, dict(segP=segP, sP=sP, k=k, dots=dots, pts=pts, bad_hi=bad_hi, bad_lo=bad_lo,
-                            bad_f=idx[bad_f], noise=noise, above0=above0, s_fac=s_fac)
+                            bad_f=idx[bad_f], noise=noise, above0=above0, s_fac=s_fac, bad_reach=bad_reach)
 
         accepted = None
         flagged: list[np.ndarray] = []
@@ -360,6 +363,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                     add_cone(bp.face_normals[d["bad_f"]], d["s_fac"])
                 if d["above0"].any():
                     add_band(seg0.edge_points[d["above0"]], np.zeros((0, 3)), d["s_fac"])
+                for d_a, c_a in d["bad_reach"]:
+                    add_cone(d_a[None, :], d["s_fac"], -c_a)
             if accepted is None and not final:
                 # the facets a layer deposits depend on where its plane lies (a thin slot can be
                 # crossed in one layer but not entered): scan the offset at search_tolerance steps
@@ -371,22 +376,22 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         if accepted is None:
             extra = np.unique(np.concatenate(flagged)) if flagged else np.zeros(0, np.int64)
             in_way = np.setdiff1d(np.concatenate([nb, extra]), noise_b)
-            err = _infeasible(i, bp, p0, n0, in_way, alpha_eff, kmin, kmax, lo_pts, hi_pts)
-            blocking = [(_dedupe(bp.face_normals[in_way]), alpha_eff)] + ahead.get(i, [])
+            err = _infeasible(i, bp, p0, n0, in_way, alpha_eff, kmin, kmax, lo_pts, hi_pts, whole=part)
+            target, need = _needed_direction(bp.face_normals[in_way], alpha_eff, ahead.get(i, []), n0)
+            allow = err.details.get("tilt_allowed_deg", 0.0)
             # a bend that turns faster than the band allows can be anticipated; a ledge cannot
-            if (err.details.get("reason") == "tilt_exceeds_band" and i > 0 and backtracks < MAX_BACKTRACKS
-                    and err.details["tilt_needed_deg"] <= BACKTRACK_MAX_RATIO * err.details["tilt_allowed_deg"]):
+            if (target is not None and i > 0 and backtracks < MAX_BACKTRACKS and need > 1e-6
+                    and need <= BACKTRACK_MAX_RATIO * allow):
                 backtracks += 1
                 fails[i] = fails.get(i, 0) + 1
-                back = _backtrack(ahead, i, blocking, err.details["tilt_needed_deg"],
-                                  err.details["tilt_allowed_deg"], fails[i] - 1)
+                back = _reach_back(ahead, i, target, need, allow, fails[i] - 1)
                 del layers[i - back:]
                 ledger.truncate(len(layers))
                 p0, n0, t0, V0 = _state_after(layers, plate)
                 if progress is not None:
                     progress(height_fraction(p0),
-                             f"layer {i}: needs {err.details['tilt_needed_deg']:.2f}° of tilt; re-planning from "
-                             f"layer {i - back} to tilt earlier")
+                             f"layer {i}: needs {need:.2f}° of tilt, the band allows {allow:.2f}° a layer; "
+                             f"re-planning from layer {i - back} to reach that direction in time")
                 continue
             # a thin feature (a slot or ledge a parallel plane has to enter): steer the layers before it
             # towards slightly tilted directions, one candidate at a time, and re-plan from there
@@ -554,22 +559,36 @@ def _steer_candidates(n0: np.ndarray) -> list[np.ndarray]:
     return out
 
 
-def _backtrack(ahead: dict, i: int, blocking: list, need_deg: float, allow_deg: float, repeat: int) -> int:
-    """Give the layers before ``i`` relaxed versions of the caps that layer ``i`` could not reach.
+#: the look-ahead plans with this share of the per-layer tilt the band allows
+REACH_SHARE = 0.8
 
-    Layer i - k must satisfy the blocking facets with the angle α + k·Δ (Δ = 0.7 × the tilt the
-    band allows per layer, smaller on each repeated failure at the same layer), so the direction
-    turns towards them early enough to arrive at α by layer i. Returns how many layers to drop
-    and re-plan.
-    """
-    step = max(0.7 * allow_deg * 0.6 ** repeat, 1e-3)
-    back = int(min(i, max(2, math.ceil(need_deg / step) + 1 + repeat)))
+
+def _needed_direction(normals: np.ndarray, alpha_eff: float, reach: list, n0: np.ndarray):
+    """The direction nearest to ``n0`` that makes the blocking facets support-free and meets the
+    layer's reach constraints; and the angle to it (degrees). (None, inf) when none exists."""
+    caps = [np.asarray(normals, float).reshape(-1, 3)] + [d[None, :] for d, _ in reach]
+    bounds = [np.full(len(caps[0]), -math.sin(math.radians(alpha_eff)))] + [np.array([c]) for _, c in reach]
+    cone = SupportCone.from_caps(np.vstack(caps), np.concatenate(bounds))
+    d = cone.closest(n0, margin=tol.cone)
+    if d is None:
+        return None, math.inf
+    return d, math.degrees(math.acos(float(np.clip(d @ n0, -1, 1))))
+
+
+def _reach_back(ahead: dict, i: int, target: np.ndarray, need_deg: float, allow_deg: float, repeat: int) -> int:
+    """The backward pass of the look-ahead: layer ``i`` must reach ``target``, which lies
+    ``need_deg`` from where the plan is, with at most ``allow_deg`` of tilt per layer. Layer
+    ``i - k`` then has to lie within ``k·δ`` of the target (δ = REACH_SHARE × the allowance, less
+    on each repeated failure at the same layer): the set from which the target is still
+    reachable in time. Those constraints are recorded in ``ahead``; returns how many layers to
+    drop and re-plan. If a constrained layer cannot meet its constraint either, it fails in turn
+    and passes a target further back, so the pass propagates to where the turn has to start
+    (or to the plate, where the plan then fails with the reason)."""
+    delta = max(REACH_SHARE * allow_deg * 0.7 ** repeat, 1e-3)
+    back = int(min(i, math.ceil(need_deg / delta) + 1))
     for k in range(1, back + 1):
-        lst = ahead.setdefault(i - k, [])
-        for ms, a in blocking:
-            a_k = a + k * step
-            if a_k < 89.0:
-                lst.append((ms, a_k))
+        r = min(k * delta, 89.0)
+        ahead.setdefault(i - k, []).append((np.asarray(target, float), math.cos(math.radians(r))))
     return back
 
 
@@ -602,7 +621,56 @@ def _final_plane(A, b, bounds):
     return np.zeros(3)
 
 
-def _infeasible(i, part, p0, n0, facets, alpha_eff, kmin, kmax, lo_pts, hi_pts):
+#: the overhang patch named in a refusal is grown over at most this many facets
+PATCH_MAX_FACES = 200_000
+
+
+def _patch(whole: Part, face: int, n0: np.ndarray, alpha_deg: float) -> dict:
+    """The edge-connected patch of facets around ``face`` that face more than α below ``n0``:
+    where it is, how large, and the least tilt from vertical that would make it support-free
+    (None when no direction does: the bottom of a dome, a flat ceiling)."""
+    from .tolerance import face_adjacency
+    sin_a = math.sin(math.radians(alpha_deg))
+    bad = ((whole.face_normals @ n0) < -sin_a + 1e-9) & ~whole.virtual
+    bad[face] = True
+    adj = face_adjacency(whole)
+    seen = np.zeros(len(bad), bool)
+    seen[face] = True
+    front = np.array([face])
+    while len(front) and seen.sum() < PATCH_MAX_FACES:
+        nb = np.unique(adj[front].indices)
+        nb = nb[bad[nb] & ~seen[nb]]
+        seen[nb] = True
+        front = nb
+    fs = np.flatnonzero(seen)
+    pts = whole.triangles[fs].reshape(-1, 3)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    up = SupportCone.from_facets(whole.face_normals[fs], alpha_deg).closest(np.array([0.0, 0.0, 1.0]))
+    tilt = None if up is None else math.degrees(math.acos(float(np.clip(up[2], -1, 1))))
+    return {"faces": int(len(fs)), "centre": (0.5 * (lo + hi)).round(3).tolist(), "extents": (hi - lo).round(3).tolist(),
+            "area_mm2": round(float(whole.face_areas[fs].sum()), 4),
+            "tilt_from_vertical_deg": None if tilt is None else round(tilt, 3)}
+
+
+def _what_would_print(patch: dict | None, cone_empty: bool) -> str:
+    """The part of a refusal that names the patch and says what would print it (spec §2b, §2c)."""
+    if patch is None:
+        return ""
+    c, e = patch["centre"], patch["extents"]
+    where = (f" The overhang patch: {patch['faces']} facets, {patch['area_mm2']:.3g} mm², {e[0]:.2f} × {e[1]:.2f} × "
+             f"{e[2]:.2f} mm around ({c[0]:.2f}, {c[1]:.2f}, {c[2]:.2f}) mm")
+    t = patch["tilt_from_vertical_deg"]
+    if t is None or cone_empty:
+        how = ("; no build direction makes it support-free, so only support under it (support = minimal, spec §2c) "
+               "would print it")
+    else:
+        how = (f"; it needs the build direction tilted at least {t:.1f}° from vertical by the time it is printed, "
+               "more than the layers before it can turn to: a segment that starts at this layer with its own "
+               "direction (spec §2b) or support under the patch (spec §2c) would print it")
+    return where + how + " (segments and support: issue 15; orientation auto tries the other resting faces)."
+
+
+def _infeasible(i, part, p0, n0, facets, alpha_eff, kmin, kmax, lo_pts, hi_pts, whole: Part | None = None):
     """The reason no next slicer exists, in words and numbers (``facets``: indices that constrain n)."""
     facets = np.unique(np.asarray(facets, np.int64))
     normals = part.face_normals[facets]
@@ -619,14 +687,18 @@ def _infeasible(i, part, p0, n0, facets, alpha_eff, kmin, kmax, lo_pts, hi_pts):
         c = part.centroids[facets[j]]
         where = f" (worst: a facet at ({c[0]:.2f}, {c[1]:.2f}, {c[2]:.2f}) mm facing {over:.1f}° below the layer plane)"
         facts.update(facet_centroid=c.round(4).tolist(), worst_facet_overhang_deg=over)
+        if whole is not None and "fid" in part.meta:
+            facts["patch"] = _patch(whole, int(part.meta["fid"][facets[j]]), n0, alpha_eff)
     need = cone.closest(n0)
     if need is None:
         return InfeasibleSequence(
             f"layer {i}: no build direction makes the facets the next layer deposits support-free "
-            f"(α = {alpha_eff:g}°){where}: the part has a downward-facing feature there", reason="cone_empty", **facts)
+            f"(α = {alpha_eff:g}°){where}: the part has a downward-facing feature there."
+            + _what_would_print(facts.get("patch"), True), reason="cone_empty", **facts)
     tilt = math.degrees(math.acos(np.clip(need @ n0, -1, 1)))
     facts.update(reason="tilt_exceeds_band", tilt_needed_deg=tilt)
     return InfeasibleSequence(
         f"layer {i}: no feasible next slicer: the facets the next layer deposits{where} need the build direction to "
         f"tilt by at least {tilt:.2f}° from the previous one, but the thickness band [{kmin:g}, {kmax:g}] mm over "
-        f"a {span:.1f} mm section allows only about {allow:.2f}° per layer", **facts)
+        f"a {span:.1f} mm section allows only about {allow:.2f}° per layer." + _what_would_print(facts.get("patch"), False),
+        **facts)

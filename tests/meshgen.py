@@ -109,3 +109,46 @@ def leaning_from_base(height: float = 20.0, tilt_deg: float = 60.0, radius: floa
     if m.volume < 0:
         m.invert()
     return m
+
+
+def _manifold_to_trimesh(m) -> trimesh.Trimesh:
+    mesh = m.to_mesh()
+    return trimesh.Trimesh(np.asarray(mesh.vert_properties)[:, :3], np.asarray(mesh.tri_verts), process=True)
+
+
+def y_shape(lean_deg: float = 30.0, trunk_r: float = 5.0, branch_r: float = 4.0) -> trimesh.Trimesh:
+    """A trunk (r 5, 20 mm) with two branches (r 4, 22 mm) leaning ±lean_deg from its top (manifold3d union)."""
+    import manifold3d as mf
+    trunk = mf.Manifold.cylinder(20.0, trunk_r, trunk_r, 48)
+    top = [0.0, 0.0, 19.0]
+    b1 = mf.Manifold.cylinder(22.0, branch_r, branch_r, 48).rotate([0, lean_deg, 0]).translate(top)
+    b2 = mf.Manifold.cylinder(22.0, branch_r, branch_r, 48).rotate([0, -lean_deg, 0]).translate(top)
+    return _manifold_to_trimesh(trunk + b1 + b2)
+
+
+def fin_block() -> trimesh.Trimesh:
+    """A 20 mm cube with a horizontal 1 mm fin sticking 30 mm out of one side at mid height: on its
+    own base (the largest flat face, tied with the others, closest to the file's down) the fin is
+    a 30 × 10 mm overhang; resting on the opposite side of the cube the fin points up."""
+    import manifold3d as mf
+    block = mf.Manifold.cube([20.0, 20.0, 20.0])
+    fin = mf.Manifold.cube([31.0, 10.0, 1.0]).translate([19.0, 5.0, 9.5])
+    return _manifold_to_trimesh(block + fin)
+
+
+def ledge_column(step: float = 0.02, slivers: bool = True, radius: float = 8.0) -> trimesh.Trimesh:
+    """A column (r 8, 20 mm) whose wall steps out by ``step`` at z = 10 over 2 µm (a downward
+    ledge ``step`` wide), and, with ``slivers``, a few wall vertices at z = 5 pushed 0.02 mm out
+    (sliver facets facing down, as a decimated or scanned mesh has)."""
+    zs = list(np.arange(0.0, 10.0 + 1e-9, 1.0)) + [10.002] + list(np.arange(11.0, 20.0 + 1e-9, 1.0))
+    rs = [radius] * 11 + [radius + step] * 11
+    c = np.column_stack([np.zeros(len(zs)), np.zeros(len(zs)), zs])
+    m = sweep(c, np.array(rs), 64)
+    if slivers:
+        v = m.vertices.copy()
+        ring = np.flatnonzero(np.isclose(v[:, 2], 5.0))
+        for k in ring[::16]:
+            rr = np.hypot(v[k, 0], v[k, 1])
+            v[k, :2] *= (rr + 0.02) / rr
+        m.vertices = v
+    return m

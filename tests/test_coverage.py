@@ -1,0 +1,87 @@
+"""Which parts get a plan (issue #14, spec §2): genus > 0, branched parts, tessellation noise and
+the orientation search, on meshes built in code. Every plan is checked by the independent
+``tools/check_plan.py`` (which applies the spec's two tolerances exactly)."""
+from __future__ import annotations
+
+import json
+
+import pytest
+import trimesh
+
+from planner import errors
+from planner.params import PlanParams
+from planner.pipeline import plan_file
+from tests.conftest import run_checker
+from tests.meshgen import fin_block, ledge_column, y_shape
+
+
+def _plan(tmp_path, mesh: trimesh.Trimesh, name: str, **params):
+    p = tmp_path / f"{name}.stl"
+    mesh.export(p)
+    res = plan_file(p, tmp_path / name, PlanParams(**params))
+    chk = run_checker(p, tmp_path / name / "layers.json")
+    summary = json.loads(chk.stdout.strip().splitlines()[-1])
+    assert chk.returncode == 0 and summary["ok"], summary
+    return res, summary
+
+
+@pytest.mark.parametrize("name,mesh", [
+    ("tube", trimesh.creation.annulus(r_min=3.0, r_max=5.0, height=15.0, sections=48)),
+    ("ring", trimesh.creation.annulus(r_min=6.0, r_max=10.0, height=4.0, sections=64)),
+])
+def test_genus_one_parts_plan_with_planar_layers(tmp_path, name, mesh):
+    res, summary = _plan(tmp_path, mesh, name)
+    assert res.intake.report["genus"] == 1
+    assert res.skeleton.guide == "volume" and "genus 1" in res.report["skeleton"]["guide_reason"]
+    assert res.report["sequence"]["tilt_max_deg"] < 0.5
+    assert res.report["genus"] == 1
+    # t is the volume fraction below each plane: increasing, ending at 1
+    ts = [L.t for L in res.layers]
+    assert all(b > a for a, b in zip(ts, ts[1:])) and ts[-1] == pytest.approx(1.0, abs=1e-6)
+
+
+def test_y_with_branches_leaning_30_degrees_is_one_sequence(tmp_path):
+    res, summary = _plan(tmp_path, y_shape(30.0), "y30")
+    assert summary["segments"] == 1
+    assert res.report["sequence"]["tilt_max_deg"] < 0.5          # within α of the common direction: no tilt
+
+
+def test_sliver_facets_and_a_tiny_ledge_are_noise(tmp_path):
+    res, summary = _plan(tmp_path, ledge_column(0.02, slivers=True), "ledge")
+    # the checker lets the same facets through as noise, and so does the planner's own verification
+    assert summary["overhang_noise_facets"] > 0
+    noise = res.report["verification"]["sequence"]["overhang_noise"]
+    assert noise["facets"] > 0 and noise["feature_mm"] == pytest.approx(0.1)
+
+
+def test_a_3mm_ledge_is_still_an_overhang(tmp_path):
+    p = tmp_path / "ledge3.stl"
+    ledge_column(3.0, slivers=False).export(p)
+    # in the file's orientation (auto would stand it on its wide end, where it prints)
+    with pytest.raises(errors.InfeasibleSequence) as e:
+        plan_file(p, tmp_path / "o", PlanParams(rotation=[0, 0, 0]))
+    d = e.value.details
+    assert 9.0 < d["facet_centroid"][2] < 11.0
+    assert "patch" in d and d["patch"]["extents"][0] > 2.0
+    assert "support" in e.value.message and "segment" in e.value.message
+    # the same column with noise-size tolerance turned off and the tiny ledge: refused too
+    q = tmp_path / "tiny.stl"
+    ledge_column(0.02, slivers=False).export(q)
+    with pytest.raises(errors.InfeasibleSequence):
+        plan_file(q, tmp_path / "o2", PlanParams(rotation=[0, 0, 0], overhang_feature=0.0))
+
+
+def test_orientation_auto_finds_the_base_that_plans(tmp_path):
+    mesh = fin_block()
+    p = tmp_path / "fin.stl"
+    mesh.export(p)
+    with pytest.raises(errors.InfeasibleSequence):
+        plan_file(p, tmp_path / "flat", PlanParams(orientation="flat"))
+    res, summary = _plan(tmp_path, mesh, "auto")
+    cands = res.report["orientation"]["candidates"]
+    kept = [c for c in cands if c["outcome"] == "kept"]
+    assert len(kept) == 1 and kept[0]["overhang_area_mm2"] == 0.0
+    assert res.report["sequence"]["tilt_max_deg"] < 0.5
+    # the fin points up: the part stands 50 mm tall
+    assert res.intake.part.bounds[1, 2] == pytest.approx(50.0, abs=1e-3)
+    assert all("reason" in c for c in cands)
