@@ -56,10 +56,6 @@ class SeveralBodies(MeshError):
     code = "mesh_several_bodies"
 
 
-class NonZeroGenus(MeshError):
-    code = "mesh_genus"
-
-
 class NotManifold(MeshError):
     code = "mesh_not_manifold"
 

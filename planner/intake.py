@@ -365,8 +365,10 @@ def _weld(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
     uv = sv[new]
     # then vertices closer than the merge tolerance (float32 exports scatter one corner over a
     # few nearby coordinates, which leaves slits that open the surface)
-    if len(uv) > 1:
-        scale = float(np.ptp(uv, axis=0).max())
+    with np.errstate(all="ignore"):
+        scale = float(np.ptp(uv, axis=0).max()) if len(uv) > 1 else 0.0
+    # (coordinates beyond ~1e15 mm are refused later as non-finite or too large: no near-weld there)
+    if len(uv) > 1 and np.isfinite(scale) and 0 < scale < 1e15:
         radius = max(tol.merge, WELD_RELATIVE * scale)
         pairs = cKDTree(uv).query_pairs(radius, output_type="ndarray")
         if len(pairs):

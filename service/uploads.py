@@ -176,7 +176,7 @@ def sanitise_filename(name: str | None, default: str = "mesh") -> str:
 def check_mesh_upload(data: bytes, filename: str | None, params: PlanParams) -> MeshUpload:
     """Validate ``data`` fully (parse, repair, topology, orientation, build volume) with the
     planner's intake. Raises :class:`~service.errors.Unprocessable` (422) whose ``code`` is
-    the planner's (``mesh_unreadable``, ``mesh_empty``, ``mesh_non_finite``, ``mesh_genus``,
+    the planner's (``mesh_unreadable``, ``mesh_empty``, ``mesh_non_finite``, ``mesh_several_bodies``,
     ``mesh_archive_rejected``, ``mesh_too_many_faces``, ...), ``mesh_unknown_format`` when
     neither the name nor the bytes tell the format, and ``mesh_unreadable`` for any
     unexpected parser failure (logged: never a 500)."""

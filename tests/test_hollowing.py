@@ -929,15 +929,13 @@ def test_solid_mode_prints_everything(plan_cache):
 
 # --- 6. bad parameters -----------------------------------------------------------------------------
 
-def test_shell_thicker_than_the_part_is_a_parameter_error(tmp_path):
-    with pytest.raises(ParameterError) as ei:
-        plan_file(EXAMPLE, tmp_path, PlanParams(shell_thickness=100))
-    err = ei.value
-    assert "shell_thickness" in str(err)
-    assert err.details.get("field") == "shell_thickness"
-    assert err.user_error and err.to_dict()["code"] == "params_invalid"
+def test_shell_thicker_than_the_part_prints_solid_with_a_warning(tmp_path):
+    # nothing is left to hollow: the plan prints solid and says why (it used to refuse the part)
+    res = plan_file(EXAMPLE, tmp_path, PlanParams(shell_thickness=100))
+    assert res.hollow.mode == "solid" and all(h.hollow.is_empty for h in res.hollow.layers)
     rep = json.loads((tmp_path / "report.json").read_text())
-    assert rep["ok"] is False and "shell_thickness" in rep["error"]["message"]
+    assert rep["ok"] is True and rep["volumes"]["material_saved"] == 0.0
+    assert any("shell_thickness" in w and "solid" in w for w in rep["warnings"])
 
 
 @pytest.mark.parametrize("values,field", [

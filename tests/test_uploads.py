@@ -430,3 +430,16 @@ def test_response_already_started_is_not_replaced(clear_seen):
 def test_invalid_cap():
     with pytest.raises(ValueError):
         BodySizeLimit(_get, max_bytes=0)
+
+
+def test_genus_and_debris_uploads_are_accepted():
+    """Spec §2: a torus (genus 1) is a part, not bad input; a crumb beside the part is dropped
+    with a warning that reaches the submitter."""
+    import trimesh
+    torus = trimesh.creation.torus(major_radius=20, minor_radius=5, major_sections=32, minor_sections=16)
+    up = check_mesh_upload(torus.export(file_type="stl"), "torus.stl", PlanParams())
+    assert up.faces == len(torus.faces) and up.volume == pytest.approx(torus.volume, rel=1e-6)
+    crumb = trimesh.creation.box((0.2, 0.2, 0.2))
+    crumb.apply_translation([40, 0, 0])
+    up = check_mesh_upload(trimesh.util.concatenate([torus, crumb]).export(file_type="stl"), "t.stl", PlanParams())
+    assert any("debris" in w for w in up.warnings)

@@ -144,7 +144,7 @@ def test_duplicate_messages_run_a_job_once(env):
 
 
 def test_plan_errors_fail_the_job_with_the_planner_code(env):
-    jid = new_job(env, params='{"skeleton_samples": 300, "shell_thickness": 50}')
+    jid = new_job(env, params='{"skeleton_samples": 300, "max_layers": 3}')
     out = run_plan(env["s"], env["store"], jid)
     assert out.status == "failed"
     j = get(env, jid)

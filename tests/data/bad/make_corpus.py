@@ -201,11 +201,6 @@ def two_cubes_stl() -> bytes:
     return trimesh.util.concatenate([a, b]).export(file_type="stl")
 
 
-def torus_stl() -> bytes:
-    return trimesh.creation.torus(major_radius=20, minor_radius=5, major_sections=32,
-                                  minor_sections=16).export(file_type="stl")
-
-
 def pinched_sphere_stl() -> bytes:
     """A closed sphere with two vertices two edges apart moved onto one point: the edges to
     their common neighbour coincide, each then shared by four faces (non-manifold)."""
@@ -245,7 +240,6 @@ CORPUS: dict[str, tuple[Callable[[], bytes], str]] = {
     "not_a_zip.3mf": (not_a_zip_3mf, "mesh_unreadable"),
     "bogus_header.ply": (bogus_header_ply, "mesh_unreadable"),
     "two_cubes.stl": (two_cubes_stl, "mesh_several_bodies"),
-    "torus.stl": (torus_stl, "mesh_genus"),
     "pinched_sphere.stl": (pinched_sphere_stl, "mesh_not_manifold"),
     "flat_sheet.stl": (flat_sheet_stl, "mesh_zero_volume"),
 }
