@@ -55,7 +55,8 @@ def check_reach(prog: UrProgram, cal: Ur5Calibration, q_now: np.ndarray, from_la
     else:
         raise Refused("mount_unsupported", "the agent executes nozzle_on_robot programs only")
     pf = ur5.preflight(flange, q_now, cal.joint_limits, min_wrist=cal.min_wrist, min_elbow=cal.min_elbow,
-                       min_shoulder_mm=cal.min_shoulder_mm, max_joint_step=cal.max_joint_step)
+                       min_shoulder_mm=cal.min_shoulder_mm, max_joint_step=cal.max_joint_step,
+                       min_arm_z_mm=cal.min_arm_z)
     if not np.all(pf.ok):
         i = int(pf.first_failure) + start
         raise Refused("unreachable", f"waypoint {i} (layer {int(prog.layer[i])}) fails the robot-side preflight: "
@@ -86,7 +87,7 @@ def plan_lift(cal: Ur5Calibration, q_now: np.ndarray, lift_mm: float,
     T_path[:, :3, 3] -= along[:, None] * T_tcp[:3, 2]
     pf = ur5.preflight(ur5.flange_from_tcp(T_path, T_tool), q_now, cal.joint_limits, min_wrist=cal.min_wrist,
                        min_elbow=cal.min_elbow, min_shoulder_mm=cal.min_shoulder_mm,
-                       max_joint_step=cal.max_joint_step)
+                       max_joint_step=cal.max_joint_step, min_arm_z_mm=cal.min_arm_z)
     if not np.all(pf.ok):
         raise Refused("unreachable", f"the {lift_mm:g} mm retract along the nozzle from the robot's current pose "
                                      f"fails the preflight: {pf.message}; jog the robot clear and resume")

@@ -64,6 +64,12 @@ class NozzleModel(BaseModel):
         return self
 
 
+#: the default start pose: elbow up, the arm over the plate side (q1 ≈ −74°), nozzle pointing down
+#: 250 mm above the default plate origin (0, −400, 0) mm — the IK branch every link of which stays
+#: above the table for table work (issue 19). The pose the operator puts the robot in before a job.
+Q_START_ELBOW_UP = (-1.2944, -1.7858, -1.4889, 1.7039, -1.5708, 0.2764)
+
+
 class Ur5Calibration(BaseModel):
     """Where the plate and the nozzle are in the UR5's base frame.
 
@@ -82,15 +88,29 @@ class Ur5Calibration(BaseModel):
     nozzle_pose: Pose6 = Field((0.0, -400.0, 150.0, math.pi, 0.0, 0.0),
                                description="fixed nozzle tip in the base frame (part_on_robot only)")
     q_start: tuple[float, float, float, float, float, float] = Field(
-        (-math.pi / 2, -math.pi / 2, math.pi / 2, -math.pi / 2, -math.pi / 2, 0.0),
-        description="joint values the program starts from, rad")
+        Q_START_ELBOW_UP,
+        description="joint values the program starts from, rad: the IK chain keeps this configuration's branch "
+                    "(default: elbow up, nozzle pointing down 250 mm above the default plate origin)")
     joint_limits: list[tuple[float, float]] | None = Field(None, description="per joint [lo, hi] rad; default ±2π")
+    table_z: float | None = Field(
+        None, description="height of the table in the base frame, mm (default: the robot's own mounting plane "
+                          "z = 0, or the plate's plane if that is lower, for nozzle_on_robot)")
+    link_clearance: float = Field(60.0, ge=0, le=500, description="mm every arm link (elbow, upper arm, forearm, "
+                                                                  "wrists, flange) keeps above the table")
     min_wrist: float = Field(0.05, ge=0, lt=1, description="smallest |sin q5| allowed")
     min_elbow: float = Field(0.05, ge=0, lt=1, description="smallest |sin q3| allowed")
     min_shoulder_mm: float = Field(20.0, ge=0, description="smallest distance of the wrist from the base axis, mm")
     max_joint_step: float = Field(0.5, gt=0, description="largest joint change between waypoints, rad")
     max_tcp_speed: float = Field(250.0, gt=0, description="mm/s; faster moves fail the preflight")
 
+
+    @property
+    def min_arm_z(self) -> float:
+        """Base-frame height (mm) the arm's links must stay above: the table plus the clearance."""
+        table = self.table_z
+        if table is None:
+            table = min(0.0, float(self.plate_pose[2])) if self.mount == "nozzle_on_robot" else 0.0
+        return float(table) + self.link_clearance
 
 class MachineConfig(BaseModel):
     model_config = ConfigDict(extra="forbid")

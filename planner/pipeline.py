@@ -191,7 +191,7 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
 
 
 #: orientation = auto tries at most this many candidates (each a skeleton and a sequence)
-MAX_ORIENTATION_TRIES = 6
+MAX_ORIENTATION_TRIES = 4
 
 
 def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, timings: dict):

@@ -54,7 +54,7 @@ from .volume import volume_below
 ProgressFn = Callable[[float, str], None]
 
 #: how often a plan may step back to tilt earlier before it gives up
-MAX_BACKTRACKS = 240
+MAX_BACKTRACKS = 60
 #: steering: how many layers before a blocked one are re-planned, and for how many after it
 STEER_BACK = 6
 STEER_AFTER = 8

@@ -58,8 +58,25 @@ MAX_JOINT_STEP = 0.5
 
 REASONS = (
     "unreachable", "joint_limit", "wrist_singularity", "elbow_singularity",
-    "shoulder_singularity", "joint_jump",
+    "shoulder_singularity", "arm_below_table", "joint_jump",
 )
+
+#: the points of the arm kept above the table: (frame a, frame b, fraction) on the segment
+#: between DH frame origins a and b — the elbow (2), the middle of the upper arm (1–2) and of the
+#: forearm (2–3), the three wrists (3, 4, 5) and the flange (6). The shoulder (1) is fixed above
+#: the base; the tool is the nozzle model's business (collision check).
+ARM_POINTS = ((1, 2, 0.5), (2, 2, 0.0), (2, 3, 0.5), (3, 3, 0.0), (4, 4, 0.0), (5, 5, 0.0), (6, 6, 0.0))
+ARM_POINT_NAMES = ("upper arm", "elbow", "forearm", "wrist 1", "wrist 2", "wrist 3", "flange")
+
+
+def arm_heights(q, dh: Ur5Dh = None) -> np.ndarray:
+    """(..., len(ARM_POINTS)) base-frame z (mm) of the arm points of configurations ``q`` (..., 6)."""
+    dh = dh or UR5
+    q = np.asarray(q, float)
+    F = fk_all(q.reshape(-1, 6), dh)[:, :, 2, 3]                   # (m, 7) frame-origin z
+    z = np.stack([(1 - f) * F[:, a] + f * F[:, b] for a, b, f in ARM_POINTS], axis=-1)
+    return z.reshape(q.shape[:-1] + (len(ARM_POINTS),))
+
 
 
 @dataclass(frozen=True)
@@ -729,6 +746,12 @@ class Ur5Preflight:
                     f"from the joint-1 axis in the arm plane < {th['min_shoulder_mm']:g} mm; "
                     f"radius {m['wrist_centre_radius']:.1f} mm vs the {dh.d4 * MM_PER_M:.2f} mm "
                     f"shoulder offset)")
+        if why == "arm_below_table":
+            z = arm_heights(qn, dh)
+            j = int(np.argmin(z))
+            return (f"waypoint {i}: the arm would pass below the table ({ARM_POINT_NAMES[j]} at z = {z[j]:.1f} mm in "
+                    f"the base frame, the cell allows {th['min_arm_z_mm']:.1f} mm: table plus link clearance; "
+                    "no IK branch keeps every link above it)")
         dq = np.abs(self.q[i] - self.q[self.prev_index[i]])
         jj = int(np.argmax(dq))
         return (f"waypoint {i}: joint jump (q{jj + 1} moves {dq[jj]:.3f} rad = "
@@ -781,7 +804,8 @@ def _span_nearest_feasible(span: np.ndarray, dh: Ur5Dh) -> np.ndarray:
 
 def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
               min_elbow: float = MIN_ELBOW, min_shoulder_mm: float = MIN_SHOULDER_MM,
-              max_joint_step: float = MAX_JOINT_STEP, dh: Ur5Dh = UR5) -> Ur5Preflight:
+              max_joint_step: float = MAX_JOINT_STEP, dh: Ur5Dh = UR5,
+              min_arm_z_mm: float | None = None) -> Ur5Preflight:
     """Check that a flange path can be followed in joint space.
 
     Every waypoint is solved (8 solutions); a solution passes when it has a 2 pi-equivalent
@@ -807,6 +831,10 @@ def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
     max_joint_step : float
         Largest joint change (rad) between consecutive waypoints.
     dh : Ur5Dh
+    min_arm_z_mm : float or None
+        Base-frame height (mm) every point of :data:`ARM_POINTS` must stay above (the table plus
+        the links' clearance): solutions that put the elbow, an arm link or a wrist lower fail
+        (``arm_below_table``), so the chain takes a branch that keeps the arm over the table.
 
     Returns
     -------
@@ -832,7 +860,12 @@ def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
     with np.errstate(invalid="ignore"):
         sing = [meas["wrist"] >= min_wrist, meas["elbow"] >= min_elbow,
                 meas["shoulder"] >= min_shoulder_mm]
-    passing = in_lim & sing[0] & sing[1] & sing[2]
+    above = np.ones_like(valid)
+    if min_arm_z_mm is not None:
+        with np.errstate(invalid="ignore"):
+            above = np.nan_to_num(arm_heights(np.where(valid[..., None], sols, 0.0), dh).min(axis=-1),
+                                  nan=-np.inf) >= min_arm_z_mm
+    passing = in_lim & sing[0] & sing[1] & sing[2] & above
     q = choose_chain(sols, passing, q_start, lim)
     chosen = np.all(np.isfinite(q), axis=1)
     prev_index, prevs = _forward_fill_prev(q, q_start)
@@ -857,10 +890,12 @@ def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
         # when the continuation itself leaves the range
         lim_ok = np.where(is_jump, np.all((xk >= lo) & (xk <= hi), axis=1), in_lim[rows, k])
         sw, se, ss = (c[rows, k] for c in sing)
+        # below the table: the natural continuation puts a link under the table
+        sa = above[rows, k]
         why = np.select(
-            [~valid[rows].any(axis=1), ~lim_ok, ~sw, ~se, ~ss],
+            [~valid[rows].any(axis=1), ~lim_ok, ~sw, ~se, ~ss, ~sa],
             ["unreachable", "joint_limit", "wrist_singularity", "elbow_singularity",
-             "shoulder_singularity"], default="joint_jump")
+             "shoulder_singularity", "arm_below_table"], default="joint_jump")
         reason[rows] = why
         explained = why != "joint_jump"
         q_near[rows[explained]] = np.where(valid[rows].any(axis=1)[:, None], xk, np.nan)[explained]
@@ -874,7 +909,8 @@ def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
         limits=lim,
         thresholds={"min_wrist": float(min_wrist), "min_elbow": float(min_elbow),
                     "min_shoulder_mm": float(min_shoulder_mm),
-                    "max_joint_step": float(max_joint_step)},
+                    "max_joint_step": float(max_joint_step),
+                    "min_arm_z_mm": None if min_arm_z_mm is None else float(min_arm_z_mm)},
         dh=dh,
     )
     bad = np.flatnonzero(~ok)

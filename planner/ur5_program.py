@@ -193,7 +193,7 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
     for a in range(0, len(tp), IK_CHUNK):         # chunks bound the IK's temporaries
         pf = ur5.preflight(flange[a:a + IK_CHUNK], q_prev, limits=limits, min_wrist=cal.min_wrist,
                            min_elbow=cal.min_elbow, min_shoulder_mm=cal.min_shoulder_mm,
-                           max_joint_step=cal.max_joint_step)
+                           max_joint_step=cal.max_joint_step, min_arm_z_mm=cal.min_arm_z)
         if not pf.all_ok:
             j = int(pf.first_failure)
             i = a + j
@@ -224,8 +224,19 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
     q_all = np.vstack(qs)
     checks = {"waypoints": len(tp), "ik_ok": True, "collision": col, "max_joint_step": float(np.nanmax(np.concatenate(steps))),
               "min_wrist": float(np.nanmin(meas["wrist"])), "min_elbow": float(np.nanmin(meas["elbow"])),
-              "min_shoulder_mm": float(np.nanmin(meas["shoulder"])), "max_speed": float(tp.feed.max())}
+              "min_shoulder_mm": float(np.nanmin(meas["shoulder"])), "max_speed": float(tp.feed.max()),
+              "arm": _arm_clearance(q_all, cal)}
     return Ur5Program(tcp=tcp, flange=flange, q=q_all, toolpath=tp, calibration=cal, checks=checks)
+
+
+def _arm_clearance(q: np.ndarray, cal) -> dict:
+    """The lowest point of each arm link over the program, against the table (report.json)."""
+    z = np.concatenate([ur5.arm_heights(q[a:a + IK_CHUNK]) for a in range(0, len(q), IK_CHUNK)])
+    low = z.min(axis=0)
+    at = z.argmin(axis=0)
+    return {"min_arm_z_mm": cal.min_arm_z, "link_clearance_mm": cal.link_clearance,
+            "lowest": {name: {"z_mm": round(float(low[j]), 3), "waypoint": int(at[j])}
+                       for j, name in enumerate(ur5.ARM_POINT_NAMES)}}
 
 
 def _counts(reason: np.ndarray) -> str:

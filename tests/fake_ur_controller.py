@@ -212,7 +212,9 @@ BIT_NORMAL, BIT_PSTOP, BIT_SYS_ESTOP, BIT_ROBOT_ESTOP, BIT_ESTOP = 0, 2, 5, 6, 7
 
 UR5_DH = ((0.089159, 0.0, math.pi / 2), (0.0, -0.425, 0.0), (0.0, -0.39225, 0.0),
           (0.10915, 0.0, math.pi / 2), (0.09465, 0.0, -math.pi / 2), (0.0823, 0.0, 0.0))
-HOME_Q = [0.0, -1.5707963267948966, 1.5707963267948966, -1.5707963267948966, -1.5707963267948966, 0.0]
+#: where the robot stands when the controller starts: the cell's start pose (elbow up over the plate,
+#: planner.machine_config.Q_START_ELBOW_UP), as an operator leaves it before a job
+HOME_Q = [-1.2944, -1.7858, -1.4889, 1.7039, -1.5708, 0.2764]
 
 
 def _matmul(a, b):

@@ -485,10 +485,12 @@ DH_D = np.array([0.089159, 0.0, 0.0, 0.10915, 0.09465, 0.0823]) * 1000.0
 DH_ALPHA = np.array([math.pi / 2, 0.0, 0.0, math.pi / 2, -math.pi / 2, 0.0])
 
 
-def dh_fk(q: np.ndarray) -> np.ndarray:
-    """(n, 4, 4) flange poses (mm) of joint values q (n, 6): T = Π Rz(θ)·Tz(d)·Tx(a)·Rx(α)."""
+def dh_fk(q: np.ndarray, frames: bool = False) -> np.ndarray:
+    """(n, 4, 4) flange poses (mm) of joint values q (n, 6): T = Π Rz(θ)·Tz(d)·Tx(a)·Rx(α);
+    with ``frames`` (n, 7, 3): the origins of DH frames 0..6."""
     q = np.asarray(q, float)
     T = np.broadcast_to(np.eye(4), (len(q), 4, 4)).copy()
+    origins = [T[:, :3, 3].copy()]
     for j in range(6):
         ct, st = np.cos(q[:, j]), np.sin(q[:, j])
         ca, sa = math.cos(DH_ALPHA[j]), math.sin(DH_ALPHA[j])
@@ -498,7 +500,8 @@ def dh_fk(q: np.ndarray) -> np.ndarray:
         A[:, 2, 1], A[:, 2, 2], A[:, 2, 3] = sa, ca, DH_D[j]
         A[:, 3, 3] = 1.0
         T = T @ A
-    return T
+        origins.append(T[:, :3, 3].copy())
+    return np.stack(origins, axis=1) if frames else T
 
 
 def rotvec_matrix(r: np.ndarray) -> np.ndarray:
@@ -648,3 +651,38 @@ def test_inspect_prints_hollow_filament_time_and_programs(plan_dir, capsys):
     progs = " ".join(line("program"))
     assert "gcode" in progs and "ur5" in progs and "preflight ok" in progs
     assert "check     ok" in text
+
+
+@pytest.mark.parametrize("key", ALL)
+def test_the_whole_arm_stays_above_the_table(plan_dir, key):
+    """Issue 19: with UR's published DH table (own FK), every waypoint's elbow, the middle of the
+    upper arm and of the forearm, the wrists and the flange lie at least the cell's link clearance
+    above the table (default: the base's mounting plane, z = 0). The programs of 2026-12-16 put
+    the elbow 130–166 mm below it (an elbow-down branch)."""
+    out = str(plan_dir(key))
+    head, cols = _ur5(out)
+    q = np.asarray(cols["q"], float)
+    sel = np.unique(np.linspace(0, len(q) - 1, min(len(q), 200_000)).astype(int))
+    o = dh_fk(q[sel], frames=True)                                  # (m, 7, 3)
+    pts = np.stack([0.5 * (o[:, 1] + o[:, 2]), o[:, 2], 0.5 * (o[:, 2] + o[:, 3]), o[:, 3], o[:, 4], o[:, 5],
+                    o[:, 6]], axis=1)
+    cal = head["calibration"]
+    table = cal.get("table_z")
+    table = min(0.0, cal["plate_pose"][2]) if table is None else table
+    low = pts[:, :, 2].min()
+    assert low >= table + cal["link_clearance"] - 1e-6, f"an arm point {low:.1f} mm above the base plane"
+    # the report gives the lowest point of each link
+    rep = json.loads((Path(out) / "report.json").read_text())
+    arm = rep["programs"]["ur5"]["arm"]
+    assert min(v["z_mm"] for v in arm["lowest"].values()) == pytest.approx(low, abs=0.5)
+
+
+def test_preflight_refuses_a_cell_whose_table_the_arm_cannot_clear():
+    """A table higher than the elbow-up branch can clear: refused, naming the link."""
+    from planner import ur5
+    q = np.array([[-np.pi / 2, -np.pi / 2, np.pi / 2, -np.pi / 2, -np.pi / 2, 0.0]])
+    T = ur5.fk(q)
+    pf = ur5.preflight(T, q[0], min_arm_z_mm=5000.0)
+    assert not pf.all_ok and pf.reason[0] == "arm_below_table"
+    assert "below the table" in pf.describe(0)
+    assert ur5.preflight(T, q[0], min_arm_z_mm=0.0).all_ok
