@@ -254,7 +254,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         fill_cuts(cone_normals)
 
         objective = -np.array([area0, mom0[0] - area0 * ((o - p0) @ u), mom0[1] - area0 * ((o - p0) @ v)])
-        bounds = [(None, None), (-step, step), (-step, step)]
+        bounds = free_bounds = [(None, None), (-step, step), (-step, step)]
         if i in hint:
             # steer towards the hinted direction as fast as the band allows (tilt first, volume second)
             w = hint[i] / float(hint[i] @ n0)
@@ -340,6 +340,10 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                     x = _final_plane(A, b, bounds)
                 else:
                     res = linprog(objective, A_ub=A, b_ub=b, bounds=bounds, method="highs")
+                    if res.status != 0 and bounds is not free_bounds:
+                        # a steering hint restricts the tilt to the way towards its direction; when the
+                        # facets need another way, the hint steers (objective) but does not restrict
+                        res = linprog(objective, A_ub=A, b_ub=b, bounds=free_bounds, method="highs")
                     x = res.x if res.status == 0 else None
                 lp_solves += 1
                 if x is None:
@@ -378,6 +382,13 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             in_way = np.setdiff1d(np.concatenate([nb, extra]), noise_b)
             err = _infeasible(i, bp, p0, n0, in_way, alpha_eff, kmin, kmax, lo_pts, hi_pts, whole=part)
             target, need = _needed_direction(bp.face_normals[in_way], alpha_eff, ahead.get(i, []), n0)
+            if target is None and ahead.get(i):
+                # the reach constraints recorded for this layer contradict each other or its facets
+                # (recorded while earlier plans put their layers elsewhere): forget those from here
+                # on and start the backward pass afresh from what this layer's facets need
+                for j in [j for j in ahead if j >= i]:
+                    del ahead[j]
+                target, need = _needed_direction(bp.face_normals[in_way], alpha_eff, [], n0)
             allow = err.details.get("tilt_allowed_deg", 0.0)
             # a bend that turns faster than the band allows can be anticipated; a ledge cannot
             if (target is not None and i > 0 and backtracks < MAX_BACKTRACKS and need > 1e-6
