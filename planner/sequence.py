@@ -48,7 +48,7 @@ from .params import PlanParams
 from .part import Part
 from .section import PolygonWithHoles, section_area_moments, section_polygons, section_segments
 from .skeleton import Skeleton
-from .tolerance import OverhangLedger
+from .tolerance import OverhangLedger, grow
 from .volume import volume_below
 
 ProgressFn = Callable[[float, str], None]
@@ -640,20 +640,9 @@ def _patch(whole: Part, face: int, n0: np.ndarray, alpha_deg: float) -> dict:
     """The edge-connected patch of facets around ``face`` that face more than α below ``n0``:
     where it is, how large, and the least tilt from vertical that would make it support-free
     (None when no direction does: the bottom of a dome, a flat ceiling)."""
-    from .tolerance import face_adjacency
     sin_a = math.sin(math.radians(alpha_deg))
     bad = ((whole.face_normals @ n0) < -sin_a + 1e-9) & ~whole.virtual
-    bad[face] = True
-    adj = face_adjacency(whole)
-    seen = np.zeros(len(bad), bool)
-    seen[face] = True
-    front = np.array([face])
-    while len(front) and seen.sum() < PATCH_MAX_FACES:
-        nb = np.unique(adj[front].indices)
-        nb = nb[bad[nb] & ~seen[nb]]
-        seen[nb] = True
-        front = nb
-    fs = np.flatnonzero(seen)
+    fs = np.flatnonzero(grow(whole, np.array([face]), bad, limit=PATCH_MAX_FACES))
     pts = whole.triangles[fs].reshape(-1, 3)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     up = SupportCone.from_facets(whole.face_normals[fs], alpha_deg).closest(np.array([0.0, 0.0, 1.0]))

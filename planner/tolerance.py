@@ -45,6 +45,22 @@ def face_adjacency(part: Part) -> csr_matrix:
     return adj
 
 
+def grow(part: Part, seeds: np.ndarray, member: np.ndarray, limit: int | None = None) -> np.ndarray:
+    """(m,) bool: the faces reachable from ``seeds`` through edge-adjacent faces of ``member``
+    (the seeds count as members), breadth first; stops growing once ``limit`` faces are reached."""
+    adj = face_adjacency(part)
+    seen = np.zeros(len(member), bool)
+    seeds = np.atleast_1d(np.asarray(seeds, np.int64))
+    seen[seeds] = True
+    front = seeds
+    while len(front) and (limit is None or seen.sum() < limit):
+        nb = np.unique(adj[front].indices)
+        nb = nb[member[nb] & ~seen[nb]]
+        seen[nb] = True
+        front = nb
+    return seen
+
+
 def patch_is_narrow(tri: np.ndarray, normals: np.ndarray, feature: float) -> bool:
     """True when the patch ``tri`` (k, 3, 3), deposited under layer normals ``normals`` (k, 3),
     holds no disc of diameter ``feature`` in its projection (see the module's docstring)."""
@@ -121,23 +137,11 @@ class OverhangLedger:
         fids = np.unique(orig)
         if not len(fids) or self.feature <= 0:
             return np.zeros(len(orig), bool)
-        adj = face_adjacency(self.part)
-        member = self.has.copy()
-        member[fids] = True
         # the ledger's faces reachable from the new ones through overhanging faces
-        seen = np.zeros(len(member), bool)
-        seen[fids] = True
-        front = fids
-        while len(front):
-            nb = adj[front].indices
-            nb = nb[member[nb] & ~seen[nb]]
-            nb = np.unique(nb)
-            seen[nb] = True
-            front = nb
-        allf = np.flatnonzero(seen)
+        allf = np.flatnonzero(grow(self.part, fids, self.has))
         normals = np.where(np.isin(allf, fids)[:, None], n[None, :], self.normal[allf])
         patches = overhang_patches(self.part, allf, normals, np.zeros(len(allf), np.int64), self.feature)
-        narrow_face = np.zeros(len(member), bool)
+        narrow_face = np.zeros(len(self.has), bool)
         for pt in patches:
             if pt.narrow:
                 narrow_face[pt.faces] = True
