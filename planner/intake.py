@@ -131,6 +131,14 @@ def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") 
         vol = -vol
         if not rims:
             repairs.append({"repair": "inverted_normals", "message": "face normals pointed inwards: flipped"})
+        else:
+            # an open surface says nothing else about which side is material: the capped volume is
+            # taken as the part, but a checker that reads the file's normals as given disagrees
+            msg = ("the open surface's normals point into its capped volume: flipped so that the capped volume is "
+                   "the part; a checker that reads the file's normals as given will see the walls as overhangs — "
+                   "export the file with outward normals")
+            repairs.append({"repair": "inverted_normals", "message": msg})
+            warnings.append(msg)
     scale = float(np.max(np.ptp(verts, axis=0)))
     # vol <= 1e-9 * scale**3, as cube roots: a Python float's ** raises OverflowError beyond ~1e308
     if not np.isfinite(vol) or np.cbrt(vol) <= 1e-3 * max(scale, 1e-12) or scale <= 0:
