@@ -19,7 +19,7 @@ from .driver import DriverError
 from .executor import Executor, Outcome
 from .journal import Journal, JournalConflict
 from .program import ProgramRejected, load_program
-from .verify import Refused, check_approach, plan_lift, verify_program
+from .verify import Refused, check_approach, plan_lift, printed_of, verify_program
 
 log = logging.getLogger("hollowprint.agent")
 VERSION = "1.0"
@@ -244,10 +244,11 @@ class Agent:
             raise Refused("robot_not_ready", f"robot mode {st.robot_mode}, safety mode {st.safety_mode}, "
                                              f"program running {st.program_running}")
         q_now = self.driver.joints()
-        q = verify_program(prog, self.cfg.calibration, q_now, self.cfg.motion.max_speed, claim.resume_from)
+        printed = printed_of(prog)
+        q = verify_program(prog, self.cfg.calibration, q_now, self.cfg.motion.max_speed, claim.resume_from, printed)
         lifted = plan_lift(self.cfg.calibration, q_now, self.cfg.motion.approach_lift * 1000.0)
         lift, q_lift = (None, q_now) if lifted is None else lifted
-        check_approach(prog, self.cfg.calibration, q_lift, q[0], claim.resume_from)
+        check_approach(prog, self.cfg.calibration, q_lift, q[0], claim.resume_from, printed=printed)
         return prog, q, lift
 
     def run_forever(self) -> None:

@@ -64,6 +64,55 @@ class NozzleModel(BaseModel):
         return self
 
 
+class BoxObstacle(BaseModel):
+    """A fixed obstacle in the cell: a box in the robot's base frame (enclose a mesh, a fixture or
+    a wall in one or more boxes)."""
+
+    model_config = ConfigDict(extra="forbid")
+    name: str = Field(..., min_length=1, max_length=60, description="named in refusals and the report")
+    center: Vec3 = Field(..., description="box centre in the base frame, mm")
+    size: Vec3 = Field(..., description="edge lengths along the box's own axes, mm")
+    rotation: Vec3 = Field((0.0, 0.0, 0.0), description="rotation vector of the box's axes in the base frame, rad")
+
+    @model_validator(mode="after")
+    def _positive(self) -> BoxObstacle:
+        if min(self.size) <= 0:
+            raise ValueError("box sizes must be positive")
+        return self
+
+
+class ToolCapsule(BaseModel):
+    """Part of the tool (nozzle holder, extruder) as a capsule: a segment and a radius in the
+    flange frame (DH frame 6: z out of the flange), mm."""
+
+    model_config = ConfigDict(extra="forbid")
+    a: Vec3
+    b: Vec3
+    radius: float = Field(..., gt=0, le=300)
+
+
+class Ur5Cell(BaseModel):
+    """What surrounds the arm (see :mod:`planner.arm`): the plate as a box, the pedestal, fixed
+    obstacles, the tool's capsules and the links' radii. The table is ``table_z``; every link
+    keeps ``link_clearance`` from all of them and from the part printed so far."""
+
+    model_config = ConfigDict(extra="forbid")
+    plate_size: tuple[float, float] = Field((300.0, 300.0), description="plate extent along its x and y, centred "
+                                                                          "on the plate origin, mm")
+    plate_thickness: float = Field(10.0, ge=0, description="the plate box reaches this far below its surface, mm")
+    pedestal_radius: float = Field(100.0, ge=0, description="radius of the column the base stands on when "
+                                                            "table_z is below the base plane, mm (0: none)")
+    obstacles: list[BoxObstacle] = Field(default_factory=list, max_length=64)
+    tool: list[ToolCapsule] | None = Field(None, max_length=8, description="the tool's capsules; default one of "
+                                           "tool_radius from the flange to where the nozzle model begins")
+    tool_radius: float = Field(30.0, gt=0, le=300, description="radius of the default tool capsule, mm")
+    nozzle_length: float = Field(56.0, ge=0, le=500, description="the default tool capsule ends this far above the "
+                                 "nozzle tip, mm (the nozzle model's cone and cylinder, 6 + 50 mm, take the rest)")
+    self_clearance: float = Field(5.0, ge=0, le=200, description="mm between non-adjacent links' capsules")
+    link_radii: dict[Literal["base", "shoulder", "upper arm", "elbow", "forearm", "wrist 1", "wrist 2", "wrist 3"],
+                     float] | None = Field(None, description="capsule radius per link, mm (default planner.arm.LINK_RADII)")
+
+
 #: the default start pose: elbow up, the arm over the plate side (q1 ≈ −74°), nozzle pointing down
 #: 250 mm above the default plate origin (0, −400, 0) mm — the IK branch every link of which stays
 #: above the table for table work (issue 19). The pose the operator puts the robot in before a job.
@@ -95,8 +144,9 @@ class Ur5Calibration(BaseModel):
     table_z: float | None = Field(
         None, description="height of the table in the base frame, mm (default: the robot's own mounting plane "
                           "z = 0, or the plate's plane if that is lower, for nozzle_on_robot)")
-    link_clearance: float = Field(60.0, ge=0, le=500, description="mm every arm link (elbow, upper arm, forearm, "
-                                                                  "wrists, flange) keeps above the table")
+    link_clearance: float = Field(10.0, ge=0, le=500, description="mm every link's capsule (upper arm, forearm, "
+                                  "wrists, tool...) keeps from the table, the plate, the obstacles and the part printed")
+    cell: Ur5Cell = Ur5Cell()
     min_wrist: float = Field(0.05, ge=0, lt=1, description="smallest |sin q5| allowed")
     min_elbow: float = Field(0.05, ge=0, lt=1, description="smallest |sin q3| allowed")
     min_shoulder_mm: float = Field(20.0, ge=0, description="smallest distance of the wrist from the base axis, mm")
@@ -105,12 +155,12 @@ class Ur5Calibration(BaseModel):
 
 
     @property
-    def min_arm_z(self) -> float:
-        """Base-frame height (mm) the arm's links must stay above: the table plus the clearance."""
-        table = self.table_z
-        if table is None:
-            table = min(0.0, float(self.plate_pose[2])) if self.mount == "nozzle_on_robot" else 0.0
-        return float(table) + self.link_clearance
+    def table(self) -> float:
+        """The table's height in the base frame (mm), with its default."""
+        if self.table_z is not None:
+            return float(self.table_z)
+        return min(0.0, float(self.plate_pose[2])) if self.mount == "nozzle_on_robot" else 0.0
+
 
 class MachineConfig(BaseModel):
     model_config = ConfigDict(extra="forbid")

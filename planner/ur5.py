@@ -61,24 +61,6 @@ REASONS = (
     "shoulder_singularity", "arm_below_table", "joint_jump",
 )
 
-#: the points of the arm kept above the table: (frame a, frame b, fraction) on the segment
-#: between DH frame origins a and b — the elbow (2), the middle of the upper arm (1–2) and of the
-#: forearm (2–3), the three wrists (3, 4, 5) and the flange (6). The shoulder (1) is fixed above
-#: the base; the tool is the nozzle model's business (collision check).
-ARM_POINTS = ((1, 2, 0.5), (2, 2, 0.0), (2, 3, 0.5), (3, 3, 0.0), (4, 4, 0.0), (5, 5, 0.0), (6, 6, 0.0))
-ARM_POINT_NAMES = ("upper arm", "elbow", "forearm", "wrist 1", "wrist 2", "wrist 3", "flange")
-
-
-def arm_heights(q, dh: Ur5Dh = None) -> np.ndarray:
-    """(..., len(ARM_POINTS)) base-frame z (mm) of the arm points of configurations ``q`` (..., 6)."""
-    dh = dh or UR5
-    q = np.asarray(q, float)
-    F = fk_all(q.reshape(-1, 6), dh)[:, :, 2, 3]                   # (m, 7) frame-origin z
-    z = np.stack([(1 - f) * F[:, a] + f * F[:, b] for a, b, f in ARM_POINTS], axis=-1)
-    return z.reshape(q.shape[:-1] + (len(ARM_POINTS),))
-
-
-
 @dataclass(frozen=True)
 class Ur5Dh:
     """Standard DH parameters (metres, radians): T_i = Rz(q_i) Tz(d_i) Tx(a_i) Rx(alpha_i).
@@ -230,9 +212,9 @@ def fk_all(q, dh: Ur5Dh = UR5) -> np.ndarray:
     a, d, al = dh.a, dh.d, dh.alpha
     frames = np.empty((len(qq), 7, 4, 4))
     frames[:, 0] = np.eye(4)
-    for i in range(6):
-        frames[:, i + 1] = frames[:, i] @ _dh_matrices(qq[:, i], d[i], a[i], al[i])
-    return _scale_translation(frames, MM_PER_M).reshape(lead + (7, 4, 4))
+    for i in range(6):                      # lengths in mm directly: no scaled copy
+        frames[:, i + 1] = frames[:, i] @ _dh_matrices(qq[:, i], d[i] * MM_PER_M, a[i] * MM_PER_M, al[i])
+    return frames.reshape(lead + (7, 4, 4))
 
 
 def fk(q, dh: Ur5Dh = UR5) -> np.ndarray:
@@ -712,6 +694,7 @@ class Ur5Preflight:
     limits: np.ndarray
     thresholds: dict[str, float] = field(default_factory=dict)
     dh: Ur5Dh = UR5
+    arm: object = None
 
     @property
     def all_ok(self) -> bool:
@@ -747,11 +730,13 @@ class Ur5Preflight:
                     f"radius {m['wrist_centre_radius']:.1f} mm vs the {dh.d4 * MM_PER_M:.2f} mm "
                     f"shoulder offset)")
         if why == "arm_below_table":
-            z = arm_heights(qn, dh)
-            j = int(np.argmin(z))
-            return (f"waypoint {i}: the arm would pass below the table ({ARM_POINT_NAMES[j]} at z = {z[j]:.1f} mm in "
-                    f"the base frame, the cell allows {th['min_arm_z_mm']:.1f} mm: table plus link clearance; "
-                    "no IK branch keeps every link above it)")
+            arm = self.arm
+            S = arm.segments(qn[None])[0]
+            low = S[:, :, 2].min(axis=1) - np.array([c.radius for c in arm.links])
+            j = 1 + int(np.argmin(low[1:]))
+            return (f"waypoint {i}: the arm would come down to the table (the {arm.names[j]}'s capsule reaches "
+                    f"z = {low[j]:.1f} mm in the base frame, the table is at {arm.table_z:.1f} mm and the links keep "
+                    f"{arm.clearance:g} mm from it; no IK branch keeps every link clear)")
         dq = np.abs(self.q[i] - self.q[self.prev_index[i]])
         jj = int(np.argmax(dq))
         return (f"waypoint {i}: joint jump (q{jj + 1} moves {dq[jj]:.3f} rad = "
@@ -805,7 +790,7 @@ def _span_nearest_feasible(span: np.ndarray, dh: Ur5Dh) -> np.ndarray:
 def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
               min_elbow: float = MIN_ELBOW, min_shoulder_mm: float = MIN_SHOULDER_MM,
               max_joint_step: float = MAX_JOINT_STEP, dh: Ur5Dh = UR5,
-              min_arm_z_mm: float | None = None) -> Ur5Preflight:
+              arm=None, branches=None) -> Ur5Preflight:
     """Check that a flange path can be followed in joint space.
 
     Every waypoint is solved (8 solutions); a solution passes when it has a 2 pi-equivalent
@@ -831,10 +816,12 @@ def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
     max_joint_step : float
         Largest joint change (rad) between consecutive waypoints.
     dh : Ur5Dh
-    min_arm_z_mm : float or None
-        Base-frame height (mm) every point of :data:`ARM_POINTS` must stay above (the table plus
-        the links' clearance): solutions that put the elbow, an arm link or a wrist lower fail
-        (``arm_below_table``), so the chain takes a branch that keeps the arm over the table.
+    arm : planner.arm.Cell or None
+        The cell: solutions whose link capsules come nearer the table than its clearance fail
+        (``arm_below_table``), so the chain takes a branch that keeps the arm over the table
+        (the full cell check of the chosen path is :func:`planner.arm_path.plan_joint_path`).
+    branches : iterable of int or None
+        The IK solution indices (``k = 4*s + 2*w + e``) the chain may use; default all.
 
     Returns
     -------
@@ -861,11 +848,13 @@ def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
         sing = [meas["wrist"] >= min_wrist, meas["elbow"] >= min_elbow,
                 meas["shoulder"] >= min_shoulder_mm]
     above = np.ones_like(valid)
-    if min_arm_z_mm is not None:
-        with np.errstate(invalid="ignore"):
-            above = np.nan_to_num(arm_heights(np.where(valid[..., None], sols, 0.0), dh).min(axis=-1),
-                                  nan=-np.inf) >= min_arm_z_mm
-    passing = in_lim & sing[0] & sing[1] & sing[2] & above
+    if arm is not None:
+        above = arm.table_clear(np.where(valid[..., None], sols, 0.0)) & valid
+    allowed = np.ones(sols.shape[1], dtype=bool)
+    if branches is not None:
+        allowed[:] = False
+        allowed[list(branches)] = True
+    passing = in_lim & sing[0] & sing[1] & sing[2] & above & allowed[None, :]
     q = choose_chain(sols, passing, q_start, lim)
     chosen = np.all(np.isfinite(q), axis=1)
     prev_index, prevs = _forward_fill_prev(q, q_start)
@@ -909,9 +898,8 @@ def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
         limits=lim,
         thresholds={"min_wrist": float(min_wrist), "min_elbow": float(min_elbow),
                     "min_shoulder_mm": float(min_shoulder_mm),
-                    "max_joint_step": float(max_joint_step),
-                    "min_arm_z_mm": None if min_arm_z_mm is None else float(min_arm_z_mm)},
-        dh=dh,
+                    "max_joint_step": float(max_joint_step)},
+        dh=dh, arm=arm,
     )
     bad = np.flatnonzero(~ok)
     if not bad.size:

@@ -26,6 +26,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from . import ur5
+from .arm import Cell, Printed
+from .arm_path import plan_joint_path
 from .artefacts import atomic_file
 from .errors import PlanError
 from .frames import plane_frame
@@ -36,8 +38,6 @@ from .toolpath_model import Move, Toolpath
 
 SCHEMA_UR5 = "hollowprint.ur5_program/1"
 JSON_MAX_WAYPOINTS = 100_000
-#: waypoints solved per inverse-kinematics batch
-IK_CHUNK = 20_000
 #: samples closer than this (mm) above the current plane count as the layer itself
 COLLISION_TOL = 1e-3
 #: the nozzle may come this close (mm) to the plate
@@ -187,25 +187,16 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
     if len(tp) == 0:
         raise PreflightFailed("the toolpath is empty: nothing to program")
     tcp, flange = waypoint_poses(tp, cal)
-    limits = None if cal.joint_limits is None else np.asarray(cal.joint_limits, float)
-    q_prev = np.asarray(cal.q_start, float)
-    qs, meas, steps = [], {"wrist": [], "elbow": [], "shoulder": []}, []
-    for a in range(0, len(tp), IK_CHUNK):         # chunks bound the IK's temporaries
-        pf = ur5.preflight(flange[a:a + IK_CHUNK], q_prev, limits=limits, min_wrist=cal.min_wrist,
-                           min_elbow=cal.min_elbow, min_shoulder_mm=cal.min_shoulder_mm,
-                           max_joint_step=cal.max_joint_step, min_arm_z_mm=cal.min_arm_z)
-        if not pf.all_ok:
-            j = int(pf.first_failure)
-            i = a + j
-            raise PreflightFailed(
-                f"UR5 preflight failed at layer {int(tp.layer[i])} ({Move(int(tp.kind[i])).name.lower()} move, "
-                f"{pf.describe(j).replace(f'waypoint {j}', f'waypoint {i}', 1)}). {_counts(pf.reason)}",
-                layer=int(tp.layer[i]), waypoint=i, reason=str(pf.reason[j]))
-        qs.append(pf.q)
-        steps.append(pf.joint_step)
-        for k in meas:
-            meas[k].append(pf.measures[k])
-        q_prev = pf.q[-1]
+    cell = Cell.from_calibration(cal)
+    printed = Printed.from_tcp(tcp, tp.kind, tp.layer, int(Move.PRINT)) if cal.mount == "nozzle_on_robot" else None
+    path = plan_joint_path(flange, cal.q_start, cal, cell, tp.layer, printed,
+                           describe=lambda i: f"waypoint {i} (layer {int(tp.layer[i])}, "
+                                              f"{Move(int(tp.kind[i])).name.lower()} move)")
+    if not path.ok:
+        i = int(path.waypoint)
+        raise PreflightFailed(f"UR5 preflight failed at layer {int(tp.layer[i])}: {path.message}",
+                              layer=int(tp.layer[i]), waypoint=i, reason=path.reason,
+                              **({"link": path.link, "obstacle": path.what} if path.link else {}))
     fast = np.flatnonzero(tp.feed > cal.max_tcp_speed)
     if len(fast):
         i = int(fast[0])
@@ -220,23 +211,12 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
                 f"from the nozzle axis)")
         raise PreflightFailed(f"collision at layer {f['layer']}, waypoint {f['waypoint']}: the nozzle model touches {what}",
                               layer=f["layer"], waypoint=f["waypoint"], reason=f"collision_{f['what']}")
-    meas = {k: np.concatenate(v) for k, v in meas.items()}
-    q_all = np.vstack(qs)
-    checks = {"waypoints": len(tp), "ik_ok": True, "collision": col, "max_joint_step": float(np.nanmax(np.concatenate(steps))),
+    meas = path.measures
+    checks = {"waypoints": len(tp), "ik_ok": True, "collision": col, "max_joint_step": float(np.nanmax(path.joint_step)),
               "min_wrist": float(np.nanmin(meas["wrist"])), "min_elbow": float(np.nanmin(meas["elbow"])),
               "min_shoulder_mm": float(np.nanmin(meas["shoulder"])), "max_speed": float(tp.feed.max()),
-              "arm": _arm_clearance(q_all, cal)}
-    return Ur5Program(tcp=tcp, flange=flange, q=q_all, toolpath=tp, calibration=cal, checks=checks)
-
-
-def _arm_clearance(q: np.ndarray, cal) -> dict:
-    """The lowest point of each arm link over the program, against the table (report.json)."""
-    z = np.concatenate([ur5.arm_heights(q[a:a + IK_CHUNK]) for a in range(0, len(q), IK_CHUNK)])
-    low = z.min(axis=0)
-    at = z.argmin(axis=0)
-    return {"min_arm_z_mm": cal.min_arm_z, "link_clearance_mm": cal.link_clearance,
-            "lowest": {name: {"z_mm": round(float(low[j]), 3), "waypoint": int(at[j])}
-                       for j, name in enumerate(ur5.ARM_POINT_NAMES)}}
+              "arm": path.report(tp.layer)}
+    return Ur5Program(tcp=tcp, flange=flange, q=path.q, toolpath=tp, calibration=cal, checks=checks)
 
 
 def _counts(reason: np.ndarray) -> str:

@@ -654,35 +654,44 @@ def test_inspect_prints_hollow_filament_time_and_programs(plan_dir, capsys):
 
 
 @pytest.mark.parametrize("key", ALL)
-def test_the_whole_arm_stays_above_the_table(plan_dir, key):
-    """Issue 19: with UR's published DH table (own FK), every waypoint's elbow, the middle of the
-    upper arm and of the forearm, the wrists and the flange lie at least the cell's link clearance
-    above the table (default: the base's mounting plane, z = 0). The programs of 2026-12-16 put
-    the elbow 130–166 mm below it (an elbow-down branch)."""
+def test_the_whole_arm_keeps_clear_of_the_cell(plan_dir, key):
+    """Issue 19, checked by an independent oracle (tests/arm_oracle.py: UR's published DH table
+    and link offsets, capsules sampled every 2 mm): at the program's waypoints and on the joint
+    move from the start configuration, every link keeps the cell's clearance from the table and
+    the plate, the non-adjacent links keep theirs from each other, and the links keep clear of the
+    beads printed by then. The programs of 2026-12-16 put the elbow 130–166 mm below the table."""
+    from arm_oracle import cell_clearance, printed_clearance
     out = str(plan_dir(key))
     head, cols = _ur5(out)
     q = np.asarray(cols["q"], float)
-    sel = np.unique(np.linspace(0, len(q) - 1, min(len(q), 200_000)).astype(int))
-    o = dh_fk(q[sel], frames=True)                                  # (m, 7, 3)
-    pts = np.stack([0.5 * (o[:, 1] + o[:, 2]), o[:, 2], 0.5 * (o[:, 2] + o[:, 3]), o[:, 3], o[:, 4], o[:, 5],
-                    o[:, 6]], axis=1)
     cal = head["calibration"]
-    table = cal.get("table_z")
-    table = min(0.0, cal["plate_pose"][2]) if table is None else table
-    low = pts[:, :, 2].min()
-    assert low >= table + cal["link_clearance"] - 1e-6, f"an arm point {low:.1f} mm above the base plane"
-    # the report gives the lowest point of each link
+    arm = head["checks"]["arm"]
+    worst = {k: v["waypoint"] for k, v in arm["links"].items()}
+    sel = np.unique(np.concatenate([np.linspace(0, len(q) - 1, min(len(q), 1500)).astype(int),
+                                    [w for w in worst.values() if w > 0]]))
+    q0 = np.asarray(cal["q_start"], float)
+    start = q0 + np.linspace(0.0, 1.0, 60)[:, None] * (q[0] - q0)        # the joint move to waypoint 0
+    got = cell_clearance(np.vstack([start, q[sel]]), cal)
+    need = cal["link_clearance"]
+    for link, (d, what, _row) in got.items():
+        assert d >= need - 0.05, f"the {link} comes within {d:.1f} mm of {what} (the cell wants {need} mm)"
+        # the planner's report finds each link's nearest approach at least as near as the oracle
+        assert arm["links"][link]["clearance_mm"] <= d + 1.5, link
+    rows = np.unique(np.linspace(0, len(q) - 1, 150).astype(int))
+    assert printed_clearance(q, rows, cols, cal) >= need - 0.05
     rep = json.loads((Path(out) / "report.json").read_text())
-    arm = rep["programs"]["ur5"]["arm"]
-    assert min(v["z_mm"] for v in arm["lowest"].values()) == pytest.approx(low, abs=0.5)
+    assert rep["programs"]["ur5"]["arm"]["links"] == arm["links"]
 
 
 def test_preflight_refuses_a_cell_whose_table_the_arm_cannot_clear():
     """A table higher than the elbow-up branch can clear: refused, naming the link."""
     from planner import ur5
+    from planner.arm import Cell
+    from planner.machine_config import Ur5Calibration
     q = np.array([[-np.pi / 2, -np.pi / 2, np.pi / 2, -np.pi / 2, -np.pi / 2, 0.0]])
     T = ur5.fk(q)
-    pf = ur5.preflight(T, q[0], min_arm_z_mm=5000.0)
+    high = Cell.from_calibration(Ur5Calibration(table_z=5000.0))
+    pf = ur5.preflight(T, q[0], arm=high)
     assert not pf.all_ok and pf.reason[0] == "arm_below_table"
-    assert "below the table" in pf.describe(0)
-    assert ur5.preflight(T, q[0], min_arm_z_mm=0.0).all_ok
+    assert "come down to the table" in pf.describe(0) and "capsule" in pf.describe(0)
+    assert ur5.preflight(T, q[0], arm=Cell.from_calibration(Ur5Calibration(table_z=-500.0))).all_ok

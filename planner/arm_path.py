@@ -1,0 +1,168 @@
+"""A joint path for a flange path that keeps the whole arm clear of its cell.
+
+Used by the planner (:func:`planner.ur5_program.build_ur5_program`) and by the machine agent
+before any motion (:mod:`machine_agent.verify`): one implementation.
+
+Configuration choice: the IK chain (:func:`planner.ur5.preflight`) starts on the branch nearest
+the start configuration (for table work the default start is elbow up), and follows it (a
+branch change inside the path is a joint jump and fails). The chosen path, with every motion
+between its configurations sampled (:func:`planner.arm.sweep`, the joint move from the start
+included), is then checked link by link against the whole cell and the part printed so far
+(:meth:`planner.arm.Cell.clearance_of`). When a link comes too near anything, the branch it
+was on is dropped for the whole path and the chain is chosen again from the start; when no
+branch is left, or the remaining ones fail the preflight, the path is refused with the
+first collision found: its waypoint, layer, link and what it would hit.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import ur5
+from .arm import Cell, Clearance, Printed, sweep
+
+#: waypoints solved per inverse-kinematics batch
+IK_CHUNK = 20_000
+#: branch bits as words (index k = 4*shoulder + 2*wrist + elbow, see planner.ur5)
+_BITS = (("shoulder left", "shoulder right"), ("wrist up", "wrist down"), ("elbow up", "elbow down"))
+
+
+def branch_name(k: int) -> str:
+    """Words for IK solution index k (only the elbow word has a fixed meaning for table work)."""
+    return f"branch {k} ({['q5 >= 0', 'q5 < 0'][(k >> 1) & 1]}, {['q3 >= 0', 'q3 < 0'][k & 1]})"
+
+
+@dataclass
+class JointPath:
+    """Result of :func:`plan_joint_path`.
+
+    ``ok``; ``q`` (n, 6) the joint path (rad) when ok; ``reason`` "" or a preflight reason or
+    ``arm_collision``; ``message`` one sentence; ``waypoint``/``link``/``what`` of the failure;
+    ``clearance`` of the checked (swept) configurations and ``index`` the waypoint each belongs
+    to; ``dropped`` the branches given up and why; ``preflight`` the last preflight (None if
+    the collision check failed it).
+    """
+
+    ok: bool
+    q: np.ndarray | None = None
+    reason: str = ""
+    message: str = ""
+    waypoint: int | None = None
+    link: str | None = None
+    what: str | None = None
+    clearance: Clearance | None = None
+    index: np.ndarray | None = None
+    dropped: list[dict] = field(default_factory=list)
+    preflight: ur5.Ur5Preflight | None = None
+    measures: dict | None = None
+    joint_step: np.ndarray | None = None
+
+    def report(self, layer: np.ndarray | None = None) -> dict:
+        """The report's ``arm`` object: the smallest clearance per link and where it occurs."""
+        c = self.clearance
+        out = {"clearance_mm": c.cell.clearance, "self_clearance_mm": c.cell.self_clearance,
+               "table_z_mm": c.cell.table_z, "checked_configurations": int(len(c.distance)),
+               "links": c.per_link(self.index, None if layer is None else layer[self.index]),
+               "capsules": [{"name": k.name, "radius_mm": k.radius} for k in c.cell.links],
+               "obstacles": [s.name for s in c.cell.solids],
+               "branches_dropped": self.dropped}
+        if self.q is not None and len(self.q):
+            F = ur5.fk_all(self.q[[0]], c.cell.dh)[0]
+            out["elbow_above_shoulder_mm"] = round(float(F[2, 2, 3] - F[1, 2, 3]), 1)
+        return out
+
+
+def branch_of(T_flange: np.ndarray, q: np.ndarray, dh: ur5.Ur5Dh = ur5.UR5) -> int:
+    """The IK solution index of configuration q at flange pose T (nearest modulo 2 pi)."""
+    sols, valid = ur5.ik(T_flange, dh, q6_ref=ur5.wrap_to_pi(q[5]))
+    d = np.where(valid, np.linalg.norm(ur5.wrap_to_pi(sols - q), axis=1), np.inf)
+    return int(np.argmin(d))
+
+
+def plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.ndarray,
+                    printed: Printed | None = None, describe=None, start_move: bool = True) -> JointPath:
+    """A joint path through ``flange`` (n, 4, 4) mm from ``q_start`` with ``cal``'s limits and
+    thresholds, every link clear of ``cell`` and of ``printed`` (see the module docstring).
+    ``layer`` (n,) is each waypoint's layer; ``describe(i)`` may name waypoint i in messages;
+    ``start_move``: check the joint move from ``q_start`` to the first waypoint too (the agent
+    checks its own first motions separately)."""
+    layer = np.asarray(layer)
+    name = describe or (lambda i: f"waypoint {i} (layer {int(layer[i])})")
+    limits = None if cal.joint_limits is None else np.asarray(cal.joint_limits, float)
+    q_start = np.asarray(q_start, float)
+    if start_move:                                     # the start itself must be clear
+        c0 = cell.clearance_of(q_start[None])
+        if not c0.ok[0]:
+            j = int(np.argmin(c0.distance[0]))
+            return JointPath(False, reason="arm_collision", waypoint=0, link=cell.names[j],
+                             what=cell.obstacle_names[int(c0.what[0, j])], clearance=c0, index=np.zeros(1, int),
+                             message=f"the start configuration q_start {np.round(q_start, 4).tolist()} rad: "
+                                     f"{c0.describe(0, j)}; give the cell a start pose clear of it")
+    allowed = list(range(8))
+    dropped: list[dict] = []
+    first_hit: JointPath | None = None
+    while True:
+        qs, steps, meas = [], [], {"wrist": [], "elbow": [], "shoulder": []}
+        q_prev = q_start
+        failed = None
+        for a in range(0, len(flange), IK_CHUNK):          # chunks bound the IK's temporaries
+            pf = ur5.preflight(flange[a:a + IK_CHUNK], q_prev, limits=limits, min_wrist=cal.min_wrist,
+                               min_elbow=cal.min_elbow, min_shoulder_mm=cal.min_shoulder_mm,
+                               max_joint_step=cal.max_joint_step, branches=allowed)
+            if not pf.all_ok:
+                j = int(pf.first_failure)
+                i = a + j
+                failed = JointPath(False, reason=str(pf.reason[j]), waypoint=i, preflight=pf,
+                                   message=f"{name(i)}: " + pf.describe(j).split(": ", 1)[-1] + _tail(pf),
+                                   dropped=dropped)
+                break
+            qs.append(pf.q)
+            steps.append(pf.joint_step)
+            for k in meas:
+                meas[k].append(pf.measures[k])
+            q_prev = pf.q[-1]
+        if failed is not None:
+            if first_hit is not None:                  # the other branches fail the preflight
+                first_hit.message += f"; without {', '.join(str(d['branch']) for d in dropped)} " \
+                                     f"the preflight fails: {failed.message}"
+                return first_hit
+            return failed
+        q = np.vstack(qs) if qs else np.zeros((0, 6))
+        Q, I = sweep(q, q_start if start_move else None)
+        cl = cell.clearance_of(Q, layer[I], printed, stop_at_failure=True)
+        hit = cl.first_failure()
+        if hit is None:
+            return JointPath(True, q=q, clearance=cl, index=I, dropped=dropped,
+                             measures={k: np.concatenate(v) for k, v in meas.items()},
+                             joint_step=np.concatenate(steps))
+        s, j = hit
+        i = int(I[s])
+        k = branch_of(flange[i], q[i], cell.dh)
+        moving = "on the way to " if not np.allclose(Q[s], q[i]) else "at "
+        msg = f"{moving}{name(i)}: {cl.describe(s, j)}"
+        dropped.append({"branch": k, "waypoint": i, "layer": int(layer[i]), "link": cell.names[j],
+                        "what": cell.obstacle_names[int(cl.what[s, j])], "message": msg})
+        if first_hit is None:
+            first_hit = JointPath(False, reason="arm_collision", waypoint=i, link=cell.names[j],
+                                  what=cell.obstacle_names[int(cl.what[s, j])], clearance=cl, index=I,
+                                  message=msg + " (IK " + branch_name(k) + ")", dropped=dropped)
+        allowed = [b for b in allowed if b != k]
+        if not allowed:
+            others = "; ".join(f"{branch_name(d['branch'])}: the {d['link']} at waypoint {d['waypoint']} "
+                               f"(the {d['what']})" for d in dropped[1:])
+            first_hit.message += "; no IK branch keeps every link clear" + (f" ({others})" if others else "")
+            return first_hit
+
+
+def _tail(pf: ur5.Ur5Preflight) -> str:
+    vals, cnt = np.unique(pf.reason[pf.reason != ""], return_counts=True)
+    return ("; failing waypoints: " + ", ".join(f"{v} {c}" for v, c in zip(vals, cnt))) if len(vals) else ""
+
+
+def check_configurations(q: np.ndarray, cell: Cell, layer: np.ndarray | None = None,
+                         printed: Printed | None = None, q_before=None) -> tuple[Clearance, np.ndarray]:
+    """Clearance of given configurations (e.g. a program's planned joints, or a joint move's
+    samples) with the motions between them swept; returns (clearance, waypoint index)."""
+    Q, I = sweep(np.asarray(q, float), q_before)
+    return cell.clearance_of(Q, None if layer is None else np.asarray(layer)[I], printed), I

@@ -1,0 +1,223 @@
+"""Issue 19: the whole UR5 in its cell — capsules, obstacles, swept motions, branch choice."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from arm_oracle import cell_clearance
+from service_util import tiny_column
+
+from machine_agent.program import load_program
+from machine_agent.verify import Refused, check_approach, check_reach, plan_lift, verify_program
+from planner import ur5
+from planner.arm import Box, Cell, _segment_distance, _segment_sdf, sweep
+from planner.arm_path import plan_joint_path
+from planner.machine_config import MachineConfig, Ur5Calibration
+from planner.params import PlanParams
+from planner.pipeline import plan_file
+from planner.ur5_program import PreflightFailed
+
+RNG = np.random.default_rng(19)
+
+
+# --- primitives against brute force ----------------------------------------------------------------
+
+def _dense(a, b, m=4001):
+    t = np.linspace(0.0, 1.0, m)
+    return a[..., None, :] + t[:, None] * (b - a)[..., None, :]
+
+
+def test_segment_distance_matches_dense_sampling():
+    P0, P1, Q0, Q1 = (RNG.normal(scale=100.0, size=(300, 3)) for _ in range(4))
+    Q1[:20] = Q0[:20] + 1e-9                                     # degenerate segments too
+    d = _segment_distance(P0, P1, Q0, Q1)
+    P, Q = _dense(P0, P1, 801), _dense(Q0, Q1, 801)
+    brute = np.array([np.min(np.linalg.norm(P[i][:, None] - Q[i][None], axis=-1)) for i in range(len(P0))])
+    assert np.all(d <= brute + 1e-9)
+    assert np.allclose(d, brute, atol=0.6)                       # 801 samples of ~300 mm
+
+
+def test_segment_box_distance_is_exact_where_it_matters():
+    box = Box("b", np.array([10.0, -20.0, 30.0]), ur5.rotvec_to_matrix(np.array([0.3, -0.2, 0.5])),
+              np.array([40.0, 25.0, 60.0]))
+    A = RNG.normal(scale=150.0, size=(64, 3, 3))
+    B = A + RNG.normal(scale=120.0, size=(64, 3, 3))
+    r = np.array([20.0, 40.0, 5.0])
+    d = _segment_sdf(A, B, box.sdf, r, 10.0)
+    brute = box.sdf(_dense(A, B)).min(axis=-1)
+    assert np.all(d <= brute + 1e-6)                            # never above the truth
+    close = brute - r[None] < 10.0 + 1.0
+    assert np.allclose(d[close], brute[close], atol=0.05)        # exact wherever a link may fail
+    for j in range(3):                                           # and at each link's minimum
+        assert d[:, j].min() == pytest.approx(brute[:, j].min(), abs=0.05)
+
+
+def test_sweep_samples_joint_moves_and_keeps_the_waypoints():
+    q = np.array([[0, 0, 0, 0, 0, 0], [0.01, 0, 0, 0, 0, 0], [0.5, 0, -0.2, 0, 0, 0]], float)
+    Q, idx = sweep(q, q_before=np.full(6, -0.2))
+    assert np.array_equal(Q[idx == 2][-1], q[2]) and np.array_equal(Q[idx == 0][-1], q[0])
+    assert np.abs(np.diff(np.vstack([np.full((1, 6), -0.2), Q]), axis=0)).max() <= 0.05 + 1e-12
+    assert np.all(np.diff(idx) >= 0)
+
+
+# --- the cell ----------------------------------------------------------------------------------------
+
+def _line_path(cal: Ur5Calibration, n: int = 200) -> np.ndarray:
+    """Flange poses along a 300 mm line 150 mm below the start pose, nozzle down."""
+    T = np.repeat(ur5.fk(np.asarray(cal.q_start))[None], n, axis=0)
+    T[:, 0, 3] += np.linspace(-150.0, 150.0, n)
+    T[:, 2, 3] -= 150.0
+    return T
+
+
+def test_elbow_down_configurations_hit_the_table():
+    """The 2026-12-16 programs' branch (elbow below the base plane) fails the cell check, and the
+    independent oracle agrees."""
+    cal = Ur5Calibration()
+    T = _line_path(cal)
+    sols, valid = ur5.ik(T[100])
+    cell = Cell.from_calibration(cal)
+    calj = json.loads(cal.model_dump_json())
+    for k in range(8):
+        if not valid[k]:
+            continue
+        F = ur5.fk_all(sols[k])
+        ours = bool(cell.clearance_of(sols[k][None]).ok[0])
+        oracle = min(v[0] for v in cell_clearance(sols[k][None], calj).values()) >= calj["link_clearance"] - 1e-6
+        assert ours == oracle, f"branch {k}"
+        if F[2, 2, 3] < 0:                                       # the elbow under the table
+            assert not ours
+
+
+def test_an_obstacle_on_the_path_drops_the_branch_or_refuses_naming_it():
+    cal = Ur5Calibration.model_validate({"cell": {"obstacles": [
+        {"name": "camera", "center": [150, -120, 483], "size": [40, 40, 40]}]}})
+    T = _line_path(cal)
+    plain = plan_joint_path(T, cal.q_start, Ur5Calibration(), Cell.from_calibration(Ur5Calibration()), np.zeros(len(T), int))
+    assert plain.ok
+    res = plan_joint_path(T, cal.q_start, cal, Cell.from_calibration(cal), np.zeros(len(T), int))
+    assert res.dropped and res.dropped[0]["what"] == "camera"
+    if res.ok:                                                   # another branch clears: the oracle agrees
+        assert min(v[0] for v in cell_clearance(res.q, json.loads(cal.model_dump_json())).values()) >= 10.0 - 0.5
+    else:
+        assert res.reason == "arm_collision" and res.what == "camera" and res.link
+        assert "camera" in res.message and f"waypoint {res.waypoint}" in res.message
+
+
+def test_a_start_pose_inside_an_obstacle_is_refused_first():
+    q = np.asarray(Ur5Calibration().q_start)
+    elbow = ur5.fk_all(q)[2, :3, 3]
+    cal = Ur5Calibration.model_validate({"cell": {"obstacles": [
+        {"name": "lamp", "center": elbow.tolist(), "size": [50, 50, 50]}]}})
+    res = plan_joint_path(_line_path(cal), cal.q_start, cal, Cell.from_calibration(cal), np.zeros(200, int))
+    assert not res.ok and "start configuration" in res.message and "lamp" in res.message
+
+
+def test_a_part_near_the_edge_of_reach_is_refused_with_the_reason():
+    cal = Ur5Calibration.model_validate({"plate_pose": [0.0, -790.0, 0.0, 0.0, 0.0, 0.0]})
+    T = _line_path(Ur5Calibration())
+    T[:, 1, 3] -= 420.0
+    T[:, 2, 3] -= 200.0
+    res = plan_joint_path(T, cal.q_start, cal, Cell.from_calibration(cal), np.zeros(len(T), int))
+    assert not res.ok and res.reason in {"unreachable", "arm_collision", "joint_jump", "wrist_singularity",
+                                         "elbow_singularity"}
+    assert f"waypoint {res.waypoint}" in res.message
+
+
+# --- a plan in a cell with an obstacle ---------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def small_plan(tmp_path_factory):
+    d = tmp_path_factory.mktemp("armplan")
+    mesh = tiny_column(d / "t.stl")
+    return d, mesh
+
+
+def test_a_plan_in_a_cell_with_an_obstacle_beside_the_plate(small_plan, tmp_path):
+    """A box standing on the table beside the plate, where the forearm passes: the plan is
+    refused naming the box, the link, the layer and the waypoint; moved away, the plan passes and
+    the report names each link's nearest clearance."""
+    d, mesh = small_plan
+    q = np.asarray(Ur5Calibration().q_start)
+    F = ur5.fk_all(q)
+    forearm = 0.5 * (F[2, :3, 3] + F[3, :3, 3])
+    top = forearm[2] - 46.0 - 30.0                     # 30 mm under the forearm at the start pose
+    machine = {"ur5": {"cell": {"obstacles": [{"name": "fixture", "center": [forearm[0], forearm[1], top / 2],
+                                                "size": [60, 60, top]}]}}}
+    (tmp_path / "m.json").write_text(json.dumps(machine))
+    with pytest.raises(PreflightFailed) as exc:
+        plan_file(mesh, tmp_path / "out", PlanParams(skeleton_samples=300),
+                  machine=MachineConfig.from_file(tmp_path / "m.json"))
+    e = exc.value
+    assert e.details["reason"] == "arm_collision" and e.details["obstacle"] == "fixture"
+    assert e.details["link"] in e.message and "fixture" in e.message and "layer" in e.message
+    machine["ur5"]["cell"]["obstacles"][0]["center"] = [500.0, 300.0, 200.0]
+    (tmp_path / "m.json").write_text(json.dumps(machine))
+    res = plan_file(mesh, tmp_path / "ok", PlanParams(skeleton_samples=300),
+                    machine=MachineConfig.from_file(tmp_path / "m.json"))
+    arm = json.loads(res.files["report"].read_text())["programs"]["ur5"]["arm"]
+    assert "fixture" in arm["obstacles"] and set(arm["links"]) >= {"upper arm", "forearm", "wrist 3", "tool"}
+    assert all(v["clearance_mm"] >= 10.0 - 1e-6 for v in arm["links"].values())
+
+
+# --- the agent ---------------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def program(tmp_path_factory):
+    d = tmp_path_factory.mktemp("armagent")
+    res = plan_file(tiny_column(d / "t.stl"), d / "out", PlanParams(skeleton_samples=300))
+    return res.files["ur5_program"]
+
+
+def _elbow_down(q: np.ndarray, tcp: np.ndarray, cal: Ur5Calibration) -> np.ndarray:
+    """The same TCP poses on an IK branch whose elbow lies below the base plane."""
+    T = ur5.flange_from_tcp(ur5.pose_to_matrix(tcp), ur5.pose_to_matrix(np.asarray(cal.tool_offset, float)))
+    sols, valid = ur5.ik(T)
+    elbow_z = np.where(valid, ur5.fk_all(np.nan_to_num(sols))[..., 2, 2, 3], np.inf)
+    k = int(np.argmin(elbow_z[0]))
+    assert elbow_z[0, k] < 0
+    return ur5.wrap_to_pi(sols[:, k])
+
+
+def test_the_agent_refuses_a_tampered_elbow_down_program(program, tmp_path):
+    cal = Ur5Calibration()
+    doc = json.loads(program.read_text())
+    tcp = np.asarray(doc["waypoints"]["tcp"], float)
+    doc["waypoints"]["q"] = _elbow_down(np.asarray(doc["waypoints"]["q"]), tcp, cal).round(6).tolist()
+    (tmp_path / "bad.json").write_text(json.dumps(doc))
+    p = load_program(tmp_path / "bad.json")
+    with pytest.raises(Refused) as exc:
+        verify_program(p, cal, np.array(cal.q_start), 0.25)
+    assert exc.value.code == "arm_collision"
+    assert "waypoint 0" in exc.value.message and "table" in exc.value.message
+    assert "nothing has moved" in exc.value.message
+
+
+def test_the_agent_refuses_to_start_from_an_elbow_down_pose(program):
+    """Standing elbow-down (an operator left it so), the robot's own chain drops that branch, and
+    the first motions — the retract, then the joint move up to the plan's branch — are swept for
+    the whole arm: refused before any motion, naming the link and the table."""
+    cal = Ur5Calibration()
+    p = load_program(program)
+    q_down = _elbow_down(p.q, p.tcp, cal)[0]
+    with pytest.raises(Refused) as exc:                    # the agent's _prepare, step by step
+        q = verify_program(p, cal, q_down, 0.25)
+        lifted = plan_lift(cal, q_down, 20.0)
+        check_approach(p, cal, q_down if lifted is None else lifted[1], q[0], 0)
+    assert exc.value.code == "arm_collision"
+    assert "table" in exc.value.message
+
+
+def test_the_agent_refuses_an_approach_through_an_obstacle(program):
+    """The joint move from the lifted pose to the first waypoint is swept for the whole arm."""
+    cal0 = Ur5Calibration()
+    p = load_program(program)
+    q = check_reach(p, cal0, np.array(cal0.q_start), 0)
+    far = np.array(cal0.q_start) + np.array([1.2, 0.0, 0.0, 0.0, 0.0, 0.0])   # swung 69° about the base
+    mid = ur5.fk_all(0.5 * (far + q[0]))[3, :3, 3]
+    cal = Ur5Calibration.model_validate({"cell": {"obstacles": [
+        {"name": "light curtain post", "center": mid.tolist(), "size": [30, 30, 30]}]}})
+    with pytest.raises(Refused) as exc:
+        check_approach(p, cal, far, q[0], 0)
+    assert exc.value.code == "arm_collision" and "light curtain post" in exc.value.message
