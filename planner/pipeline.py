@@ -31,7 +31,7 @@ from .sequence import Layer, plan_sequence
 from .skeleton import Skeleton, extract_skeleton
 from .toolpath import LOOPS_SHARE, LayerLoops, filament_mass, plan_toolpath, print_time
 from .toolpath_io import write_toolpath
-from .ur5_program import build_ur5_program, write_ur5_program
+from .ur5_program import build_ur5_program, viewer_arm, write_ur5_program
 from .verify import verify_layers
 from .viewer_data import FILE_NAME as VIEWER_FILE
 from .viewer_data import build_viewer_data, write_viewer_data
@@ -162,6 +162,7 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
 
         t = stage("programs")
         programs: dict = {}
+        prog = None
         if "gcode" in machine.programs:
             files["gcode"] = out / "program.gcode"
             programs["gcode"] = write_gcode_atomic(tp, machine, params, files["gcode"])
@@ -176,7 +177,8 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         viewer_stats = {"material_saved_pct": 100 * hcheck["hollow_volume"] / intake.part.volume,
                         "print_time_s": print_time(tp), "filament_mm": float(tp.e.sum())}
         files["viewer"] = write_viewer_data(out / VIEWER_FILE,
-                                            build_viewer_data(intake.part, layers, hol, tp, viewer_stats))
+                                            build_viewer_data(intake.part, layers, hol, tp, viewer_stats,
+                                                              arm=None if prog is None else viewer_arm(prog)))
         done("previews", t, "3 images, viewer data")
     except PlanError as exc:
         _write(out, "report", {"schema": SCHEMA_REPORT, "ok": False, "error": exc.to_dict(), "timings": timings,

@@ -219,6 +219,42 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
     return Ur5Program(tcp=tcp, flange=flange, q=path.q, toolpath=tp, calibration=cal, checks=checks)
 
 
+#: the viewer shows the robot at this many waypoints per layer, at most VIEWER_ARM_MAX in all
+VIEWER_ARM_PER_LAYER = 4
+VIEWER_ARM_MAX = 20_000
+
+
+def viewer_arm(prog: Ur5Program):
+    """The robot for ``viewer.bin`` (:class:`planner.viewer_data.ArmView`): the link capsules at a
+    few waypoints of every layer, in the plate frame, with the table and the cell's boxes; None
+    for a robot that carries the part (its plate frame moves)."""
+    from .viewer_data import ArmView
+    cal = prog.calibration
+    if cal.mount != "nozzle_on_robot" or not len(prog.q):
+        return None
+    layer = prog.toolpath.layer
+    starts = np.flatnonzero(np.r_[True, np.diff(layer) != 0])
+    ends = np.r_[starts[1:], len(layer)]
+    per = max(1, min(VIEWER_ARM_PER_LAYER, VIEWER_ARM_MAX // max(len(starts), 1)))
+    sel = np.unique(np.concatenate([np.linspace(a, b - 1, per).round().astype(int) for a, b in zip(starts, ends)]))
+    if len(sel) > VIEWER_ARM_MAX:
+        sel = sel[np.linspace(0, len(sel) - 1, VIEWER_ARM_MAX).astype(int)]
+    cell = Cell.from_calibration(cal)
+    P = ur5.pose_to_matrix(np.asarray(cal.plate_pose, float))
+    Pi = _inv(P)
+    S = cell.segments(prog.q[sel])                                     # (A, K, 2, 3) base frame
+    S = S @ Pi[:3, :3].T + Pi[:3, 3]
+    boxes = [{"name": b.name, "center": (Pi[:3, :3] @ b.centre + Pi[:3, 3]).tolist(),
+              "axes": (Pi[:3, :3] @ b.R).T.tolist(), "size": (2 * b.half).tolist()}
+             for b in cell.solids if hasattr(b, "half")]
+    up = Pi[:3, :3] @ np.array([0.0, 0.0, 1.0])
+    table_point = Pi[:3, :3] @ np.array([0.0, 0.0, cell.table_z]) + Pi[:3, 3]
+    return ArmView(segments=S, layer=layer[sel], waypoint=sel, links=[(c.name, c.radius) for c in cell.links],
+                   cell={"frame": "plate", "base": Pi[:3, 3].tolist(), "table": {"point": table_point.tolist(),
+                                                                                  "normal": up.tolist()},
+                         "obstacles": boxes, "clearance_mm": cell.clearance})
+
+
 def _counts(reason: np.ndarray) -> str:
     vals, cnt = np.unique(reason[reason != ""], return_counts=True)
     return "Failing waypoints: " + ", ".join(f"{v} {c}" for v, c in zip(vals, cnt)) if len(vals) else ""

@@ -29,7 +29,17 @@ contour_position    uint16  (N, 3)   closed loops (first point not repeated), on
 contour_offsets     uint32  (C + 1,) loop j is contour_position[offsets[j]:offsets[j + 1]]
 contour_layer       uint16  (C,)     layer of each loop
 contour_kind        uint8   (C,)     0: boundary of the region R(S); 1: boundary of the hollow H(S)
+arm_segments        float32 (A·K, 6) the robot's link capsules [a, b] (mm, plate frame, not quantised)
+                                     at A sampled waypoints of K links each (sample-major)
+arm_sample_layer    uint16  (A,)     layer of each sampled waypoint (non-decreasing)
+arm_sample_waypoint uint32  (A,)     its index in the UR5 program
 =================== ======= ======== ===========================================================
+
+The three ``arm_*`` arrays are present when the plan has a UR5 program with the nozzle on the
+robot; header ``arm`` then names the links and radii (``links``), the table's plane and the
+cell's boxes (``table_z``, ``obstacles`` with centre, axes as rows, size; all plate frame) and the
+robot base's origin (``base``). Files without them (``counts.arm_samples`` 0 or absent) are
+valid.
 
 Header ``layers[k]`` holds the plane (origin, unit normal = build direction, tilt from +Z in
 degrees), the thickness range [k_min, k_max] (mm) and the half-open ranges
@@ -75,7 +85,12 @@ ARRAYS: dict[str, tuple[str, int | None, str]] = {
     "contour_offsets": ("uint32", None, "contours+1"),
     "contour_layer": ("uint16", None, "contours"),
     "contour_kind": ("uint8", None, "contours"),
+    "arm_segments": ("float32", 6, "arm_capsules"),
+    "arm_sample_layer": ("uint16", None, "arm_samples"),
+    "arm_sample_waypoint": ("uint32", None, "arm_samples"),
 }
+#: arrays that may be left out (files without the robot arm)
+OPTIONAL = ("arm_segments", "arm_sample_layer", "arm_sample_waypoint")
 KIND_REGION, KIND_HOLLOW = 0, 1
 
 
@@ -135,15 +150,30 @@ def layer_outlines(layers: Sequence, hollow) -> list[LayerOutline]:
             for L, h in zip(layers, hollow.layers)]
 
 
-def build_viewer_data(part, layers: Sequence, hollow, toolpath, stats: Mapping[str, float] | None = None) -> bytes:
+@dataclass
+class ArmView:
+    """The robot for the viewer: ``segments`` (A, K, 2, 3) link capsules (plate frame, mm) at A
+    sampled waypoints, their ``layer`` (A,) and ``waypoint`` (A,) indices, ``links`` [(name,
+    radius)], and ``cell`` (table_z, obstacles, base: plate frame) for the header."""
+
+    segments: np.ndarray
+    layer: np.ndarray
+    waypoint: np.ndarray
+    links: list[tuple[str, float]]
+    cell: dict = field(default_factory=dict)
+
+
+def build_viewer_data(part, layers: Sequence, hollow, toolpath, stats: Mapping[str, float] | None = None,
+                      arm: ArmView | None = None) -> bytes:
     """``viewer.bin`` of a plan: ``part`` (:class:`~planner.part.Part`, plate frame, mm; its virtual
     cap faces are left out), the sequence's layers, the :class:`~planner.hollow.HollowResult` and the
-    :class:`~planner.toolpath_model.Toolpath`; ``stats`` goes to the header as is (numbers)."""
+    :class:`~planner.toolpath_model.Toolpath`; ``stats`` goes to the header as is (numbers);
+    ``arm`` the robot at sampled waypoints (:func:`planner.ur5_program.viewer_arm`)."""
     faces = np.asarray(part.faces)
     virtual = np.asarray(getattr(part, "virtual", np.zeros(len(faces), bool)), bool)
     return pack_viewer_data(part.vertices, faces[~virtual] if virtual.any() else faces,
                             toolpath.pos, toolpath.kind, toolpath.layer, toolpath.thickness,
-                            layer_outlines(layers, hollow), stats)
+                            layer_outlines(layers, hollow), stats, arm=arm)
 
 
 def write_viewer_data(path: str | Path, data: bytes) -> Path:
@@ -165,7 +195,8 @@ def _finite(name: str, a: np.ndarray) -> None:
 
 
 def pack_viewer_data(mesh_vertices, mesh_faces, path_pos, path_kind, path_layer, path_thickness,
-                     layers: Sequence[LayerOutline], stats: Mapping[str, float] | None = None) -> bytes:
+                     layers: Sequence[LayerOutline], stats: Mapping[str, float] | None = None,
+                     arm: ArmView | None = None) -> bytes:
     """Pack plain arrays into ``viewer.bin`` bytes (plate frame, mm; see the module docstring).
 
     mesh_vertices (V, 3) float, mesh_faces (T, 3) int; path_pos (P, 3) float, path_kind (P,)
@@ -249,6 +280,20 @@ def pack_viewer_data(mesh_vertices, mesh_faces, path_pos, path_kind, path_layer,
         "contour_layer": np.asarray(c_layer, dtype="<u2"),
         "contour_kind": np.asarray(c_kind, dtype="u1"),
     }
+    arm_header = None
+    if arm is not None and len(arm.layer):
+        seg = np.asarray(arm.segments, dtype=np.float64)
+        A, K = seg.shape[:2]
+        _finite("arm segments", seg)
+        al = np.asarray(arm.layer).ravel()
+        if seg.shape[2:] != (2, 3) or len(al) != A or len(arm.waypoint) != A or len(arm.links) != K:
+            raise ValueError("arm: segments (A, K, 2, 3), layer (A,), waypoint (A,) and K links expected")
+        if al.min() < 0 or al.max() >= L or (np.diff(al) < 0).any():
+            raise ValueError("arm: sample layers must be non-decreasing in 0..layers-1")
+        arrays["arm_segments"] = seg.reshape(A * K, 6).astype("<f4")
+        arrays["arm_sample_layer"] = al.astype("<u2")
+        arrays["arm_sample_waypoint"] = np.asarray(arm.waypoint).astype("<u4")
+        arm_header = {"links": [{"name": n, "radius": float(r)} for n, r in arm.links], **arm.cell}
     table, chunks, off = {}, [], 0
     for name, a in arrays.items():
         a = np.ascontiguousarray(a)
@@ -265,12 +310,15 @@ def pack_viewer_data(mesh_vertices, mesh_faces, path_pos, path_kind, path_layer,
         "quant": {"origin": lo3.tolist(), "scale": scale},
         "thickness_scale": tscale,
         "counts": {"mesh_vertices": len(mv), "mesh_triangles": len(mf), "path_points": P, "layers": L,
-                   "contours": len(loops)},
+                   "contours": len(loops), "arm_samples": len(arrays.get("arm_sample_layer", ())),
+                   "arm_capsules": len(arrays.get("arm_segments", ()))},
         "arrays": table,
         "layers": hdr_layers,
         "stats": {str(k): float(v) for k, v in (stats or {}).items()
                   if isinstance(v, (int, float, np.number)) and math.isfinite(float(v))},
     }
+    if arm_header is not None:
+        header["arm"] = arm_header
     hj = json.dumps(header, separators=(",", ":"), allow_nan=False).encode()
     hj += b" " * (-(12 + len(hj)) % ALIGN)
     return b"".join([MAGIC, struct.pack("<I", len(hj)), hj, *chunks])
@@ -331,6 +379,7 @@ def read_viewer_data(buf) -> tuple[dict, dict[str, np.ndarray]]:
         _fail(f"schema is {header.get('schema')!r}, expected {SCHEMA_VIEWER!r}")
     try:
         counts = {k: header["counts"][k] for k in ("mesh_vertices", "mesh_triangles", "path_points", "layers", "contours")}
+        counts.update({k: header["counts"].get(k, 0) for k in ("arm_samples", "arm_capsules")})
         table, layers = header["arrays"], header["layers"]
         origin = [float(x) for x in header["quant"]["origin"]]
         scale, tscale = float(header["quant"]["scale"]), float(header["thickness_scale"])
@@ -346,6 +395,9 @@ def read_viewer_data(buf) -> tuple[dict, dict[str, np.ndarray]]:
     data0, arrays = 12 + h, {}
     for name, (dtype, cols, count) in ARRAYS.items():
         e = table.get(name)
+        if e is None and name in OPTIONAL and rows[count] == 0:
+            arrays[name] = np.zeros((0,) if cols is None else (0, cols), dtype=np.dtype(dtype).newbyteorder("<"))
+            continue
         if not isinstance(e, dict):
             _fail(f"array {name!r} missing from the header")
         shape, off, length = e.get("shape"), e.get("offset"), e.get("length")
@@ -371,7 +423,9 @@ def read_viewer_data(buf) -> tuple[dict, dict[str, np.ndarray]]:
         _fail("contour_offsets must rise from 0 to the number of contour points")
     if counts["mesh_triangles"] and arrays["mesh_index"].max() >= counts["mesh_vertices"]:
         _fail("mesh_index refers past the last vertex")
-    for name in ("path_layer", "contour_layer"):
+    if counts["arm_samples"] and counts["arm_capsules"] % counts["arm_samples"]:
+        _fail("arm_capsules is not a whole number of capsules per sample")
+    for name in ("path_layer", "contour_layer", "arm_sample_layer"):
         if len(arrays[name]) and arrays[name].max() >= counts["layers"]:
             _fail(f"{name} refers past the last layer")
     if not all(isinstance(L, dict) and L.get("index") == k for k, L in enumerate(layers)):

@@ -20,6 +20,7 @@ from planner.toolpath_model import Move
 from planner.viewer_data import (
     ARRAYS,
     MAGIC,
+    OPTIONAL,
     SCHEMA_VIEWER,
     LayerOutline,
     ViewerDataError,
@@ -87,7 +88,8 @@ def test_alignment_and_array_table(plan):
     _, _, buf, header, arrays = plan
     (h,) = struct.unpack_from("<I", buf, 8)
     assert (12 + h) % 8 == 0
-    assert set(header["arrays"]) == set(ARRAYS) == set(arrays)
+    assert set(header["arrays"]) == set(ARRAYS) - set(OPTIONAL) and set(arrays) == set(ARRAYS)
+    assert all(len(arrays[k]) == 0 for k in OPTIONAL)                # no robot given: none drawn
     for name, e in header["arrays"].items():
         assert e["offset"] % 8 == 0 and (12 + h + e["offset"]) % 8 == 0
         assert e["length"] == arrays[name].nbytes and list(arrays[name].shape) == e["shape"]
@@ -265,3 +267,27 @@ def test_wrong_schema_garbled_header_and_misaligned_section(small_buf):
     header["layers"][0]["path_end"] += 1
     with pytest.raises(ViewerDataError, match="range"):
         read_viewer_data(_with_header(small_buf, header))
+
+
+def test_the_pipeline_file_carries_the_robot_at_sampled_waypoints(plan, pipeline_file):
+    """Issue 19: viewer.bin holds the link capsules at a few waypoints of every layer, in the plate
+    frame; the tool capsule ends nozzle_length above the sampled waypoint along its nozzle axis
+    (from the toolpath, independently of the arm code), and the first sample of each layer is in
+    that layer."""
+    res, tp = plan[0], plan[1]
+    _, header, arrays = pipeline_file
+    arm = header["arm"]
+    names = [link["name"] for link in arm["links"]]
+    assert names[:8] == ["base", "shoulder", "upper arm", "elbow", "forearm", "wrist 1", "wrist 2", "wrist 3"]
+    assert names[-1] == "tool" and header["counts"]["arm_samples"] >= len(res.layers)
+    K = len(names)
+    seg = arrays["arm_segments"].reshape(-1, K, 2, 3).astype(float)
+    wp = arrays["arm_sample_waypoint"].astype(int)
+    np.testing.assert_array_equal(arrays["arm_sample_layer"], tp.layer[wp])
+    assert set(np.unique(arrays["arm_sample_layer"])) == set(range(len(res.layers)))
+    tool_end = seg[:, -1, 1]
+    want = tp.pos[wp] + 56.0 * tp.axis[wp]
+    assert np.abs(tool_end - want).max() < 0.05
+    # the base stands where the plate pose puts the robot: (0, 400, 0) in the plate frame by default
+    assert np.allclose(seg[:, 0, 0], [0.0, 400.0, 0.0], atol=1e-3)
+    assert arm["table"]["normal"] == pytest.approx([0.0, 0.0, 1.0])

@@ -49,7 +49,8 @@ def blob() -> bytes:
 
 @pytest.fixture(scope="module")
 def server(blob):
-    with tempfile.TemporaryDirectory() as tmp, serve_static(STATIC, Path(tmp), {"plan.bin": blob}) as base:
+    files = {"plan.bin": blob, "arm.bin": viewer_bin(layers=LAYERS, arm=True)}
+    with tempfile.TemporaryDirectory() as tmp, serve_static(STATIC, Path(tmp), files) as base:
         yield base
 
 
@@ -210,6 +211,39 @@ def test_visibility_and_highlight(viewer_page):
     assert changed(full, lit) > 0.01
     js(page, "() => window.hp.viewer.highlightLayer(null)")
     assert changed(pixels(page), full) < 0.002
+
+
+def test_the_robot_is_shown_at_a_waypoint_of_each_layer(browser, server):
+    """Issue 19: with ``arm`` visible the link capsules are drawn at the layer's sampled waypoints
+    (as the file gives them), follow the layer slider and the step within a layer, and the camera
+    frames the robot; without arm data nothing changes."""
+    page = browser.new_page(viewport={"width": 900, "height": 650}, device_scale_factor=1)
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto(f"{server}/ui/static/viewer-demo.html?src=/data/arm.bin")
+    assert page.evaluate("window.viewerReady")["ok"]
+    info = js(page, "() => window.hp.viewer.armInfo()")
+    assert info["available"] and not info["visible"] and info["samples"] == 2 * LAYERS
+    before = pixels(page)
+    js(page, "() => window.hp.viewer.setVisible({ arm: true })")
+    shown = pixels(page)
+    assert changed(before, shown) > 0.02
+    seg = js(page, "() => Array.from(window.hp.data.arrays.arm_segments.slice(0, 18))")
+    for k in (0, 17, LAYERS - 1):
+        js(page, "k => window.hp.viewer.setLayer(k)", k)
+        a = js(page, "() => window.hp.viewer.setArmStep(0)")
+        b = js(page, "() => window.hp.viewer.setArmStep(1)")
+        assert a["layer"] == b["layer"] == k and a["layerSamples"] == 2 and b["waypoint"] > a["waypoint"]
+        assert a["links"][2]["a"] != b["links"][2]["a"]                   # the arm moved along the layer
+        assert [x["name"] for x in a["links"]] == ["base", "upper arm", "tool"]
+    js(page, "() => window.hp.viewer.setLayer(0)")
+    first = js(page, "() => window.hp.viewer.setArmStep(0)")
+    assert np.allclose(first["links"][0]["a"] + first["links"][0]["b"], seg[:6], atol=1e-4)
+    assert first["obstacles"] == ["camera post"]
+    js(page, "() => window.hp.viewer.setVisible({ arm: false })")
+    assert not js(page, "() => window.hp.viewer.armInfo()")["visible"]
+    assert errors == []
+    page.close()
 
 
 def test_keyboard(viewer_page):

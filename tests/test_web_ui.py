@@ -133,6 +133,21 @@ def test_upload_watch_progress_open_the_job_view_it_and_download(page, svc, tmp_
     page.locator("#show-mesh").uncheck()
     page.wait_for_timeout(200)
     assert non_blank(page.locator("#viewer").screenshot())[1] > 0.01       # paths alone still draw
+    # the robot (issue 19): shown at a waypoint of the layer, and played along the layers
+    shot_paths = page.locator("#viewer").screenshot()
+    page.locator("#show-arm").check()
+    expect(page.locator("#arm-label")).to_contain_text(re.compile(r"robot at waypoint \d+ \(layer \d+\)"))
+    page.wait_for_timeout(200)
+    assert page.locator("#viewer").screenshot() != shot_paths
+    arm = page.evaluate("window.hollowprintViewer.armInfo()")
+    assert arm["visible"] and "upper arm" in [x["name"] for x in arm["links"]]
+    slider.fill("0")
+    page.locator("#play-robot").click()
+    page.wait_for_function("() => window.hollowprintViewer.armInfo().layer >= 2", timeout=10_000)
+    page.locator("#play-robot").click()                                      # pause
+    expect(page.locator("#play-robot")).to_contain_text("Play")
+    later = page.evaluate("window.hollowprintViewer.armInfo()")
+    assert later["waypoint"] > arm["waypoint"] or later["layer"] != arm["layer"]
     # a download, byte-identical to the stored artefact
     with page.expect_download() as dl:
         page.locator('[data-artefact="report"] button').click()

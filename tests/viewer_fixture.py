@@ -126,8 +126,35 @@ def synthetic_plan(layers: int = 50, loops: int = 10, points_per_loop: int = 48,
     }
 
 
-def encode_viewer_bin(plan: dict, *, thickness_scale: float = 0.001, stats: dict | None = None) -> bytes:
-    """Quantize and pack a plan (``synthetic_plan`` output) as ``hollowprint.viewer/1``."""
+def synthetic_arm(plan: dict, per_layer: int = 2) -> dict:
+    """A stand-in robot for the viewer: per layer ``per_layer`` samples of three capsules — a
+    fixed column beside the part, an arm from its top to above the layer's first print point
+    (moving with it) and a tool down to 60 mm above that point along the layer normal."""
+    pos, kind, lay = plan["path_position"], plan["path_kind"], plan["path_layer"]
+    segs, layer, wp = [], [], []
+    for k, meta in enumerate(plan["layers"]):
+        idx = np.flatnonzero((lay == k) & (kind == PRINT))
+        for j in np.linspace(0, len(idx) - 1, per_layer).round().astype(int):
+            p = pos[idx[j]]
+            n = np.asarray(meta["normal"])
+            top = p + 60.0 * n
+            elbow = top + np.array([0.0, 0.0, 120.0])
+            segs.append([[[p[0] - 250.0, p[1], 0.0], [p[0] - 250.0, p[1], 90.0]], [[p[0] - 250.0, p[1], 90.0], elbow.tolist()],
+                         [elbow.tolist(), top.tolist()]])
+            layer.append(k)
+            wp.append(int(idx[j]))
+    return {"segments": np.asarray(segs, float), "layer": np.asarray(layer), "waypoint": np.asarray(wp),
+            "header": {"links": [{"name": "base", "radius": 30.0}, {"name": "upper arm", "radius": 20.0},
+                                 {"name": "tool", "radius": 12.0}],
+                       "frame": "plate", "table": {"point": [0.0, 0.0, -5.0], "normal": [0.0, 0.0, 1.0]},
+                       "obstacles": [{"name": "camera post", "center": [60.0, 60.0, 40.0],
+                                      "axes": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "size": [20.0, 20.0, 80.0]}]}}
+
+
+def encode_viewer_bin(plan: dict, *, thickness_scale: float = 0.001, stats: dict | None = None,
+                      arm: dict | None = None) -> bytes:
+    """Quantize and pack a plan (``synthetic_plan`` output, with ``synthetic_arm`` output as
+    ``arm``) as ``hollowprint.viewer/1``."""
     pts = np.concatenate([plan["mesh_position"], plan["path_position"], plan["contour_position"]])
     lo, hi = pts.min(0), pts.max(0)
     scale = float((hi - lo).max()) / 65535.0 or 1.0
@@ -144,7 +171,12 @@ def encode_viewer_bin(plan: dict, *, thickness_scale: float = 0.001, stats: dict
         "contour_layer": plan["contour_layer"].astype("<u2"),
         "contour_kind": plan["contour_kind"].astype("u1"),
     }
-    dtypes = {"<u2": "uint16", "<u4": "uint32", "|u1": "uint8"}
+    if arm is not None:
+        A, K = arm["segments"].shape[:2]
+        arrays["arm_segments"] = arm["segments"].reshape(A * K, 6).astype("<f4")
+        arrays["arm_sample_layer"] = arm["layer"].astype("<u2")
+        arrays["arm_sample_waypoint"] = arm["waypoint"].astype("<u4")
+    dtypes = {"<u2": "uint16", "<u4": "uint32", "|u1": "uint8", "<f4": "float32"}
     specs, chunks, offset = {}, [], 0
     for name, arr in arrays.items():
         raw = np.ascontiguousarray(arr).tobytes()
@@ -159,19 +191,24 @@ def encode_viewer_bin(plan: dict, *, thickness_scale: float = 0.001, stats: dict
         "thickness_scale": thickness_scale,
         "counts": {"mesh_vertices": len(arrays["mesh_position"]), "mesh_triangles": len(arrays["mesh_index"]),
                    "path_points": len(arrays["path_position"]), "layers": len(plan["layers"]),
-                   "contours": len(arrays["contour_layer"])},
+                   "contours": len(arrays["contour_layer"]),
+                   **({"arm_samples": len(arm["layer"]), "arm_capsules": len(arrays["arm_segments"])} if arm else {})},
         "arrays": specs,
         "layers": plan["layers"],
         "stats": stats if stats is not None else {"material_saved_pct": 41.5, "print_time_s": 3600.0, "filament_mm": 12345.0},
     }
+    if arm is not None:
+        header["arm"] = arm["header"]
     text = json.dumps(header, separators=(",", ":")).encode()
     text += b" " * ((-(12 + len(text))) % 8)
     return MAGIC + len(text).to_bytes(4, "little") + text + b"".join(chunks)
 
 
-def viewer_bin(big: bool = False, **kwargs) -> bytes:
-    """The small test file (~25k points, 50 layers) or, with big=True, ~1M points in 400 layers."""
-    return encode_viewer_bin(synthetic_plan(**({**BIG, **kwargs} if big else kwargs)))
+def viewer_bin(big: bool = False, arm: bool = False, **kwargs) -> bytes:
+    """The small test file (~25k points, 50 layers) or, with big=True, ~1M points in 400 layers;
+    with ``arm`` a stand-in robot (:func:`synthetic_arm`)."""
+    plan = synthetic_plan(**({**BIG, **kwargs} if big else kwargs))
+    return encode_viewer_bin(plan, arm=synthetic_arm(plan) if arm else None)
 
 
 class _QuietHandler(SimpleHTTPRequestHandler):

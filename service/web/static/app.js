@@ -593,17 +593,43 @@ async function loadViewer(box, art, signal) {
       h("option", { value: "direction" }, "colour: build direction"), h("option", { value: "thickness" }, "colour: thickness"),
       h("option", { value: "kind" }, "colour: move kind"));
     mode.addEventListener("change", () => v.setColorMode(mode.value));
-    const vis = { mesh: true, paths: true, contours: true, hollow: true, travel: false };
+    const hasArm = v.armInfo().available;
+    const vis = { mesh: true, paths: true, contours: true, hollow: true, travel: false, ...(hasArm ? { arm: false } : {}) };
+    const armLabel = h("output", { id: "arm-label" });
+    const showArm = () => {
+      const a = v.armInfo();
+      armLabel.textContent = a.visible ? `robot at waypoint ${a.waypoint} (layer ${a.layer + 1})` : "";
+    };
     const toggles = Object.keys(vis).map((k) => {
       const cb = h("input", { type: "checkbox", id: `show-${k}`, checked: vis[k] });
-      cb.addEventListener("change", () => { vis[k] = cb.checked; v.setVisible({ ...vis }); });
-      return h("label", { class: "check", for: `show-${k}` }, cb, ` ${k}`);
+      cb.addEventListener("change", () => { vis[k] = cb.checked; v.setVisible({ ...vis }); showArm(); });
+      return h("label", { class: "check", for: `show-${k}` }, cb, ` ${k === "arm" ? "robot" : k}`);
     });
     v.setVisible({ ...vis });
     showLayer(L - 1);
+    // play the robot along the layers: every sampled waypoint of a layer, then the next layer
+    let playing = 0;
+    const play = h("button", { type: "button", class: "small", id: "play-robot", hidden: !hasArm }, "▶ Play robot");
+    const stopPlay = () => { clearInterval(playing); playing = 0; play.textContent = "▶ Play robot"; };
+    play.addEventListener("click", () => {
+      if (playing) { stopPlay(); return; }
+      if (!vis.arm) { vis.arm = true; document.getElementById("show-arm").checked = true; v.setVisible({ ...vis }); }
+      let k = Number(slider.value) >= L - 1 ? 0 : Number(slider.value), step = 0;
+      play.textContent = "❚❚ Pause";
+      playing = setInterval(() => {
+        slider.value = String(k);
+        showLayer(k);
+        const a = v.setArmStep(step);
+        showArm();
+        if (++step >= Math.max(1, a.layerSamples)) { step = 0; k += 1; }
+        if (k >= L) stopPlay();
+      }, 120);
+    });
+    slider.addEventListener("input", () => { v.setArmStep(0); showArm(); });
+    signal.addEventListener("abort", stopPlay);
     const controls = h("div", { class: "viewer-controls" },
       h("div", { class: "slider" }, h("label", { for: "layer-slider" }, "Layer"), slider, label),
-      mode, ...toggles, h("button", { type: "button", class: "small", onclick: () => v.resetCamera() }, "Reset view"));
+      mode, ...toggles, play, armLabel, h("button", { type: "button", class: "small", onclick: () => v.resetCamera() }, "Reset view"));
     box.append(controls);
     status.textContent = `${fmt(data.header.counts.path_points, 0)} path points, ${L} layers · loaded in ${fmt((performance.now() - t0) / 1000, 2)} s`;
     status.dataset.ready = "1";

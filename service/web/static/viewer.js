@@ -4,8 +4,12 @@
 //   const data = await fetchViewerData(url, { headers, onProgress: (loaded, total) => {} });
 //   const v = createViewer(container, { background: 0xf4f5f7 });
 //   v.setData(data); v.setLayer(k); v.setColorMode("direction" | "thickness" | "kind");
-//   v.setVisible({ mesh, paths, contours, hollow, travel }); v.highlightLayer(k);
-//   v.resetCamera(); v.resize(); v.dispose(); v.stats();
+//   v.setVisible({ mesh, paths, contours, hollow, travel, arm }); v.highlightLayer(k);
+//   v.setArmStep(i); v.armInfo(); v.resetCamera(); v.resize(); v.dispose(); v.stats();
+//
+// The robot (files with arm_* arrays): with `arm` visible the UR5's link capsules are drawn at a
+// sampled waypoint of the current layer (setArmStep picks which of the layer's samples), with the
+// table and the cell's obstacle boxes; the camera then frames the robot and the part.
 //
 // ES module, no build step, no network: the page must map the bare specifier "three" with an
 // import map, e.g. <script type="importmap">{"imports":{"three":"/ui/static/vendor/three/three.module.min.js"}}</script>
@@ -24,7 +28,11 @@ import { OrbitControls } from "./vendor/three/OrbitControls.js";
 
 export const SCHEMA = "hollowprint.viewer/1";
 const MAGIC = "HPVIEW01";
-const DTYPES = { uint8: Uint8Array, uint16: Uint16Array, uint32: Uint32Array };
+const DTYPES = { uint8: Uint8Array, uint16: Uint16Array, uint32: Uint32Array, float32: Float32Array };
+const ARM_COLOR = 0xf59e0b;
+const TOOL_COLOR = 0x64748b;
+const OBSTACLE_COLOR = 0xdc2626;
+const TABLE_COLOR = 0xcbd5e1;
 export const KIND_NAMES = ["print", "travel", "retract", "rotate", "approach"];
 export const COLOR_MODES = ["direction", "thickness", "kind"];
 
@@ -129,6 +137,14 @@ export function parseViewerData(input) {
     contour_layer: ["uint16", [C]],
     contour_kind: ["uint8", [C]],
   };
+  // the robot's capsules at sampled waypoints: optional (absent in files without a UR5 program)
+  const A = counts.arm_samples ?? 0, AK = counts.arm_capsules ?? 0;
+  if (!isInt(A) || !isInt(AK) || (A > 0 && AK % A !== 0) || (A === 0 && AK !== 0)) {
+    corrupt(`header.counts.arm_samples ${JSON.stringify(A)} / arm_capsules ${JSON.stringify(AK)} are inconsistent`);
+  }
+  expected.arm_segments = ["float32", [AK, 6]];
+  expected.arm_sample_layer = ["uint16", [A]];
+  expected.arm_sample_waypoint = ["uint32", [A]];
   const dataStart = base + 12 + H;
   const dataLen = len - 12 - H;
   const arrays = {};
@@ -168,6 +184,14 @@ export function parseViewerData(input) {
   };
   if (T > 0 && maxOf(arrays.mesh_index) >= V) corrupt(`mesh_index refers to a vertex beyond mesh_vertices = ${V}`);
   if (P > 0 && maxOf(arrays.path_layer) >= L) corrupt(`path_layer refers to a layer beyond counts.layers = ${L}`);
+  if (A > 0) {
+    if (maxOf(arrays.arm_sample_layer) >= L) corrupt(`arm_sample_layer refers to a layer beyond counts.layers = ${L}`);
+    const links = header.arm?.links;
+    if (!Array.isArray(links) || links.length !== AK / A || !links.every((l) => Number.isFinite(l?.radius) && l.radius > 0)) {
+      corrupt(`header.arm.links must list ${AK / A} links with positive radii`);
+    }
+    for (let i = 0; i < arrays.arm_segments.length; i++) if (!Number.isFinite(arrays.arm_segments[i])) corrupt("arm_segments holds non-finite values");
+  }
   if (C > 0 && maxOf(arrays.contour_layer) >= L) corrupt(`contour_layer refers to a layer beyond counts.layers = ${L}`);
   header.layers.forEach((ly, k) => {
     if (!ly || !isInt(ly.path_start) || !isInt(ly.path_end) || ly.path_start > ly.path_end || ly.path_end > P) {
@@ -531,7 +555,8 @@ export function createViewer(container, options = {}) {
     highlight: null,
     colorMode: "direction",
     coarse: false,
-    visible: { mesh: true, paths: true, contours: true, hollow: true, travel: false },
+    visible: { mesh: true, paths: true, contours: true, hollow: true, travel: false, arm: false },
+    armStep: 0,
   };
   let data = null;
   let plan = null; // built scene objects of the current data
@@ -631,6 +656,10 @@ export function createViewer(container, options = {}) {
 
   function disposePlan() {
     if (!plan) return;
+    if (plan.arm) {
+      plan.arm.group.traverse((o) => { o.geometry?.dispose(); o.material?.dispose(); });
+      scene.remove(plan.arm.group);
+    }
     plan.group.traverse((o) => o.geometry?.dispose());
     scene.remove(plan.group);
     plan = null;
@@ -676,10 +705,100 @@ export function createViewer(container, options = {}) {
     plan.region = lineGroup(contourPos, null, contours.region, materials.region, materials.regionHighlight, 2);
     plan.hollow = lineGroup(contourPos, null, contours.hollow, materials.hollow, materials.hollowHighlight, 2);
     scene.add(group);
+    plan.arm = buildArm(d);
 
     sun.position.set(center.x + radius * 2, center.y - radius * 3, center.z + radius * 4);
     sun.target.position.copy(center);
     buildGrid(lo, hi);
+  }
+
+  /** The robot (plate frame, mm, world units): one capsule mesh per link, rebuilt per sample;
+   *  the table plane and the obstacle boxes; samples indexed by layer. */
+  function buildArm(d) {
+    const A = d.counts.arm_samples ?? 0;
+    if (!A) return null;
+    const links = d.header.arm.links;
+    const K = links.length;
+    const group = new THREE.Group();
+    group.visible = false;
+    const mats = links.map((l) => new THREE.MeshPhongMaterial({ color: l.name.startsWith("tool") ? TOOL_COLOR : ARM_COLOR, shininess: 30 }));
+    const meshes = links.map((l, j) => {
+      const m = new THREE.Mesh(new THREE.CapsuleGeometry(l.radius, 1, 4, 16), mats[j]);
+      m.name = l.name;
+      m.userData.length = 1;
+      group.add(m);
+      return m;
+    });
+    const extras = [];
+    const cell = d.header.arm;
+    for (const ob of cell.obstacles || []) {
+      const geo = new THREE.BoxGeometry(...ob.size);
+      const box = new THREE.Mesh(geo, new THREE.MeshPhongMaterial({ color: OBSTACLE_COLOR, transparent: true, opacity: 0.35 }));
+      const ax = ob.axes.map((r) => new THREE.Vector3().fromArray(r));
+      box.matrixAutoUpdate = false;
+      box.matrix.makeBasis(ax[0], ax[1], ax[2]).setPosition(...ob.center);
+      box.name = ob.name;
+      group.add(box);
+      extras.push(box);
+    }
+    // first sample of each layer (samples are in layer order)
+    const layer = d.arrays.arm_sample_layer;
+    const first = new Int32Array(d.counts.layers + 1).fill(-1);
+    for (let i = A - 1; i >= 0; i--) first[layer[i]] = i;
+    let next = A;
+    for (let k = d.counts.layers; k >= 0; k--) { if (first[k] < 0) first[k] = next; else next = first[k]; }
+    const seg = d.arrays.arm_segments;
+    const lo = new THREE.Vector3(Infinity, Infinity, Infinity), hi = new THREE.Vector3(-Infinity, -Infinity, -Infinity);
+    for (let i = 0; i < seg.length; i += 3) {
+      lo.min(new THREE.Vector3(seg[i], seg[i + 1], seg[i + 2]));
+      hi.max(new THREE.Vector3(seg[i], seg[i + 1], seg[i + 2]));
+    }
+    const rmax = links.reduce((a, l) => Math.max(a, l.radius), 0);
+    lo.subScalar(rmax);
+    hi.addScalar(rmax);
+    const t = cell.table;
+    if (t && Array.isArray(t.point) && Array.isArray(t.normal)) {
+      const size = Math.max(hi.x - lo.x, hi.y - lo.y, 400) * 1.6;
+      const table = new THREE.Mesh(new THREE.PlaneGeometry(size, size), new THREE.MeshBasicMaterial({ color: TABLE_COLOR, transparent: true, opacity: 0.35, side: THREE.DoubleSide, depthWrite: false }));
+      table.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), new THREE.Vector3().fromArray(t.normal).normalize());
+      table.position.fromArray(t.point).add(new THREE.Vector3((lo.x + hi.x) / 2, (lo.y + hi.y) / 2, 0).projectOnPlane(new THREE.Vector3().fromArray(t.normal)));
+      table.name = "table";
+      group.add(table);
+      extras.push(table);
+    }
+    scene.add(group);
+    return { group, meshes, mats, extras, A, K, first, sample: -1, lo, hi, center: lo.clone().add(hi).multiplyScalar(0.5), radius: Math.max(hi.distanceTo(lo) / 2, 1) };
+  }
+
+  function armSample(k) {
+    const arm = plan.arm;
+    const a = arm.first[k], b = arm.first[k + 1];
+    if (a >= arm.A || b <= a) return Math.min(Math.max(a, 0), arm.A - 1);
+    const n = b - a;
+    return a + (((state.armStep % n) + n) % n);
+  }
+
+  const Y = new THREE.Vector3(0, 1, 0);
+  function placeArm(i) {
+    const arm = plan.arm;
+    if (arm.sample === i) return;
+    const seg = data.arrays.arm_segments;
+    arm.meshes.forEach((m, j) => {
+      const o = (i * arm.K + j) * 6;
+      const a = new THREE.Vector3(seg[o], seg[o + 1], seg[o + 2]);
+      const b = new THREE.Vector3(seg[o + 3], seg[o + 4], seg[o + 5]);
+      const len = a.distanceTo(b);
+      if (Math.abs(len - m.userData.length) > 1e-3) {
+        m.geometry.dispose();
+        m.geometry = new THREE.CapsuleGeometry(data.header.arm.links[j].radius, Math.max(len, 1e-3), 4, 16);
+        m.userData.length = len;
+      }
+      m.position.copy(a).add(b).multiplyScalar(0.5);
+      if (len > 1e-9) m.quaternion.setFromUnitVectors(Y, b.clone().sub(a).divideScalar(len));
+      m.userData.a = a.toArray();
+      m.userData.b = b.toArray();
+    });
+    arm.sample = i;
   }
 
   function colorAttribute(mode, d = data) {
@@ -729,6 +848,10 @@ export function createViewer(container, options = {}) {
     set(plan.region, vis.contours);
     set(plan.hollow, vis.hollow);
     if (plan.mesh) plan.mesh.visible = vis.mesh;
+    if (plan.arm) {
+      plan.arm.group.visible = vis.arm;
+      if (vis.arm) placeArm(armSample(k));
+    }
     const dim = h !== null ? DIM_OPACITY : 1;
     materials.path.uniforms.uOpacity.value = dim;
     materials.region.opacity = dim;
@@ -780,13 +903,42 @@ export function createViewer(container, options = {}) {
   }
 
   function setVisible(flags = {}) {
+    const armBefore = state.visible.arm;
     for (const key of Object.keys(state.visible)) if (key in flags) state.visible[key] = Boolean(flags[key]);
     apply();
+    if (plan?.arm && state.visible.arm !== armBefore) resetCamera(); // frame the robot, or the part again
+  }
+
+  /** Which of the current layer's sampled waypoints the robot is shown at (wraps around). */
+  function setArmStep(i) {
+    state.armStep = Math.round(Number(i)) || 0;
+    apply();
+    return armInfo();
+  }
+
+  /** The robot as drawn: sample, layer, program waypoint and each link's capsule (plate frame, mm). */
+  function armInfo() {
+    if (!plan?.arm) return { available: false, visible: false };
+    const arm = plan.arm;
+    const i = armSample(state.layer);
+    if (state.visible.arm) placeArm(i);
+    const seg = data.arrays.arm_segments;
+    return {
+      available: true, visible: state.visible.arm, samples: arm.A, sample: i,
+      layer: data.arrays.arm_sample_layer[i], waypoint: data.arrays.arm_sample_waypoint[i],
+      layerSamples: Math.max(0, arm.first[state.layer + 1] - arm.first[state.layer]),
+      links: data.header.arm.links.map((l, j) => {
+        const o = (i * arm.K + j) * 6;
+        return { name: l.name, radius: l.radius, a: Array.from(seg.slice(o, o + 3)), b: Array.from(seg.slice(o + 3, o + 6)) };
+      }),
+      obstacles: (data.header.arm.obstacles || []).map((o) => o.name),
+    };
   }
 
   function resetCamera() {
-    const center = plan ? plan.center : new THREE.Vector3(0, 0, 0);
-    const radius = plan ? plan.radius : 100;
+    const withArm = plan?.arm && state.visible.arm;
+    const center = plan ? (withArm ? plan.arm.center : plan.center) : new THREE.Vector3(0, 0, 0);
+    const radius = plan ? (withArm ? plan.arm.radius : plan.radius) : 100;
     const fov = THREE.MathUtils.degToRad(camera.fov);
     const fit = Math.min(fov, 2 * Math.atan(Math.tan(fov / 2) * camera.aspect));
     const dist = (radius / Math.sin(fit / 2)) * 1.05;
@@ -928,6 +1080,6 @@ export function createViewer(container, options = {}) {
   return {
     renderer, scene, camera, controls, container,
     get data() { return data; },
-    setData, setLayer, setColorMode, setVisible, highlightLayer, resetCamera, resize, render, stats, legend, getState, dispose,
+    setData, setLayer, setColorMode, setVisible, setArmStep, armInfo, highlightLayer, resetCamera, resize, render, stats, legend, getState, dispose,
   };
 }
