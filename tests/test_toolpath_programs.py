@@ -41,7 +41,7 @@ EXAMPLE = Path(planner.__file__).parent / "data" / "example_column.stl"
 PRINT, TRAVEL, RETRACT, ROTATE, APPROACH = 0, 1, 2, 3, 4
 
 #: mesh key -> (file name or None for the bundled example)
-MESHES = {"example": None, "bent": "bent_column.stl", "open": "open_bent_column.stl"}
+MESHES = {"example": None, "bent": "bent_column.stl", "open": "open_bent_column.stl", "tube": "corpus/round_tube.stl"}
 ALL = [pytest.param("example", id="example_column"),
        pytest.param("bent", id="bent_column", marks=pytest.mark.slow),
        pytest.param("open", id="open_bent_column", marks=pytest.mark.slow)]
@@ -653,7 +653,7 @@ def test_inspect_prints_hollow_filament_time_and_programs(plan_dir, capsys):
     assert "check     ok" in text
 
 
-@pytest.mark.parametrize("key", ALL)
+@pytest.mark.parametrize("key", [*ALL, pytest.param("tube", id="corpus_round_tube", marks=pytest.mark.slow)])
 def test_the_whole_arm_keeps_clear_of_the_cell(plan_dir, key):
     """Issue 19, checked by an independent oracle (tests/arm_oracle.py: UR's published DH table
     and link offsets, capsules sampled every 2 mm): at the program's waypoints and on the joint
