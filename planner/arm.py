@@ -15,7 +15,7 @@ Model
 * **The cell** (:class:`Cell`): the table (the plane ``z = table_z``), the plate (a box under
   the plate frame's xy plane), the pedestal the base stands on (a vertical cylinder from the
   table up to the base plane, when the base stands above the table), and fixed obstacles
-  (boxes, possibly rotated). Every link except the base (it is bolted to the cell) keeps
+  (boxes, possibly rotated, or the convex hulls of point sets). Every link except the base (it is bolted to the cell) keeps
   ``clearance`` mm from each of them; non-adjacent links keep ``self_clearance`` mm from each
   other (:data:`SELF_PAIRS`).
 * **The part printed so far** (:class:`Printed`) is what the program deposits: the centre lines
@@ -61,6 +61,8 @@ GOLDEN_ITERATIONS = 22
 NEAREST_BEADS = 8
 #: every so many rows of a path the distance to a solid is computed exactly (see _segment_sdf)
 ANCHOR_STRIDE = 16
+#: points evaluated at once against a hull obstacle's faces
+HULL_CHUNK = 8192
 #: configurations checked at once (bounds the temporaries to a few hundred MB)
 CHUNK = 20_000
 
@@ -119,6 +121,30 @@ class Box:
         q = np.abs((p - self.centre) @ self.R) - self.half
         out = np.linalg.norm(np.maximum(q, 0.0), axis=-1)
         return out + np.minimum(q.max(axis=-1), 0.0)
+
+
+@dataclass(frozen=True)
+class Hull:
+    """A convex obstacle: the hull of points, as its face planes ``normals`` (m, 3) · x <= ``offsets``."""
+
+    name: str
+    normals: np.ndarray
+    offsets: np.ndarray
+
+    @classmethod
+    def of_points(cls, name: str, pts) -> Hull:
+        h = ConvexHull(np.asarray(pts, float))
+        eq = h.equations                                       # n·x + c <= 0 inside, n unit
+        return cls(name, eq[:, :3].copy(), -eq[:, 3].copy())
+
+    def sdf(self, p: np.ndarray) -> np.ndarray:
+        """max over the faces of the plane distance: the signed distance inside, a lower bound
+        of the distance outside (conservative: a link may be kept a little further off an edge)."""
+        flat = p.reshape(-1, 3)
+        out = np.empty(len(flat))
+        for a in range(0, len(flat), HULL_CHUNK):
+            out[a:a + HULL_CHUNK] = (flat[a:a + HULL_CHUNK] @ self.normals.T - self.offsets).max(axis=1)
+        return out.reshape(p.shape[:-1])
 
 
 @dataclass(frozen=True)
@@ -203,6 +229,9 @@ class Cell:
         if table < -1.0 and cc.pedestal_radius > 0:
             solids.append(Cylinder("pedestal", 0.0, 0.0, cc.pedestal_radius, float(table), 0.0))
         for ob in cc.obstacles:
+            if hasattr(ob, "vertices"):
+                solids.append(Hull.of_points(ob.name, ob.vertices))
+                continue
             R = ur5.rotvec_to_matrix(np.asarray(ob.rotation, float))
             solids.append(Box(ob.name, np.asarray(ob.center, float), R, np.asarray(ob.size, float) / 2))
         return cls(links=tuple(links), table_z=float(table), solids=tuple(solids),

@@ -81,6 +81,26 @@ class BoxObstacle(BaseModel):
         return self
 
 
+class HullObstacle(BaseModel):
+    """A fixed obstacle given by points (e.g. a fixture mesh's vertices, base frame, mm): the
+    arm keeps clear of their convex hull."""
+
+    model_config = ConfigDict(extra="forbid")
+    name: str = Field(..., min_length=1, max_length=60, description="named in refusals and the report")
+    vertices: list[Vec3] = Field(..., min_length=4, max_length=20_000, description="points in the base frame, mm")
+
+    @model_validator(mode="after")
+    def _solid(self) -> HullObstacle:
+        import numpy as np
+        v = np.asarray(self.vertices, float)
+        if not np.all(np.isfinite(v)):
+            raise ValueError("hull vertices must be finite")
+        c = v - v.mean(axis=0)
+        if np.linalg.matrix_rank(c, tol=1e-6 * max(float(np.abs(c).max()), 1e-9)) < 3:
+            raise ValueError("hull vertices must span a solid (not all on one plane)")
+        return self
+
+
 class ToolCapsule(BaseModel):
     """Part of the tool (nozzle holder, extruder) as a capsule: a segment and a radius in the
     flange frame (DH frame 6: z out of the flange), mm."""
@@ -102,7 +122,9 @@ class Ur5Cell(BaseModel):
     plate_thickness: float = Field(10.0, ge=0, description="the plate box reaches this far below its surface, mm")
     pedestal_radius: float = Field(100.0, ge=0, description="radius of the column the base stands on when "
                                                             "table_z is below the base plane, mm (0: none)")
-    obstacles: list[BoxObstacle] = Field(default_factory=list, max_length=64)
+    obstacles: list[BoxObstacle | HullObstacle] = Field(default_factory=list, max_length=64,
+                                                        description="boxes, or point sets the arm avoids the convex "
+                                                                    "hull of")
     tool: list[ToolCapsule] | None = Field(None, max_length=8, description="the tool's capsules; default one of "
                                            "tool_radius from the flange to where the nozzle model begins")
     tool_radius: float = Field(30.0, gt=0, le=300, description="radius of the default tool capsule, mm")

@@ -107,6 +107,8 @@ def solids(cal: dict) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
         t = cell.get("plate_thickness", 10.0)
         out.append(("plate", pp[:3] + R @ np.array([0.0, 0.0, -t / 2]), R, np.array([sx / 2, sy / 2, t / 2])))
     for ob in cell.get("obstacles", []):
+        if "vertices" in ob:
+            raise NotImplementedError("the oracle models box obstacles only")
         out.append((ob["name"], np.asarray(ob["center"], float), rotvec(ob.get("rotation", (0, 0, 0))),
                     np.asarray(ob["size"], float) / 2))
     return out

@@ -53,6 +53,25 @@ def test_segment_box_distance_is_exact_where_it_matters():
         assert d[:, j].min() == pytest.approx(brute[:, j].min(), abs=0.05)
 
 
+def test_a_hull_obstacle_is_a_conservative_box():
+    """The convex hull of a box's corners: exact inside and on the faces, never above the box's
+    distance outside (a lower bound near edges), and it refuses like the box."""
+    from planner.arm import Hull
+    R = ur5.rotvec_to_matrix(np.array([0.2, 0.4, -0.1]))
+    box = Box("b", np.array([300.0, -200.0, 150.0]), R, np.array([40.0, 30.0, 150.0]))
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * box.half
+    hull = Hull.of_points("h", box.centre + corners @ R.T)
+    p = box.centre + RNG.normal(scale=120.0, size=(5000, 3))
+    db, dh = box.sdf(p), hull.sdf(p)
+    assert np.all(dh <= db + 1e-9)
+    assert np.allclose(dh[db < 0], db[db < 0], atol=1e-9)
+    cal = Ur5Calibration.model_validate({"cell": {"obstacles": [
+        {"name": "fixture", "vertices": (box.centre + corners @ R.T).tolist()}]}})
+    assert [s.name for s in Cell.from_calibration(cal).solids] == ["plate", "fixture"]
+    with pytest.raises(ValueError):
+        Ur5Calibration.model_validate({"cell": {"obstacles": [{"name": "flat", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]}]}})
+
+
 def test_sweep_samples_joint_moves_and_keeps_the_waypoints():
     q = np.array([[0, 0, 0, 0, 0, 0], [0.01, 0, 0, 0, 0, 0], [0.5, 0, -0.2, 0, 0, 0]], float)
     Q, idx = sweep(q, q_before=np.full(6, -0.2))
