@@ -395,7 +395,10 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                     and need <= BACKTRACK_MAX_RATIO * allow):
                 backtracks += 1
                 fails[i] = fails.get(i, 0) + 1
-                back = _reach_back(ahead, i, target, need, allow, fails[i] - 1)
+                # the demand profile: what the facets above need, station by station, so the whole
+                # turn ahead is anticipated at once, not one failure at a time
+                profile = _demand_profile(part, p0, n0, o, span_prev, alpha_eff, kmax, plate_faces(part, p.plate_contact))
+                back = _reach_back(ahead, i, target, need, allow, fails[i] - 1, profile=profile)
                 del layers[i - back:]
                 ledger.truncate(len(layers))
                 p0, n0, t0, V0 = _state_after(layers, plate)
@@ -586,21 +589,68 @@ def _needed_direction(normals: np.ndarray, alpha_eff: float, reach: list, n0: np
     return d, math.degrees(math.acos(float(np.clip(d @ n0, -1, 1))))
 
 
-def _reach_back(ahead: dict, i: int, target: np.ndarray, need_deg: float, allow_deg: float, repeat: int) -> int:
+def _reach_back(ahead: dict, i: int, target: np.ndarray, need_deg: float, allow_deg: float, repeat: int,
+                profile: list | None = None) -> int:
     """The backward pass of the look-ahead: layer ``i`` must reach ``target``, which lies
     ``need_deg`` from where the plan is, with at most ``allow_deg`` of tilt per layer. Layer
     ``i - k`` then has to lie within ``k·δ`` of the target (δ = REACH_SHARE × the allowance, less
     on each repeated failure at the same layer): the set from which the target is still
-    reachable in time. Those constraints are recorded in ``ahead``; returns how many layers to
-    drop and re-plan. If a constrained layer cannot meet its constraint either, it fails in turn
-    and passes a target further back, so the pass propagates to where the turn has to start
-    (or to the plate, where the plan then fails with the reason)."""
+    reachable in time. ``profile`` adds the stations further up (:func:`_demand_profile`):
+    station m, reached at the earliest by layer ``i + J_m - 1``, constrains layer ``i + j`` to
+    within ``(J_m - 1 - j)·δ`` of its direction, for the layers before and after ``i``. Those
+    constraints are recorded in ``ahead``; returns how many layers to drop and re-plan. If a
+    constrained layer cannot meet its constraint either, it fails in turn and passes a target
+    further back, so the pass propagates to where the turn has to start (or to the plate, where
+    the plan then fails with the reason)."""
     delta = max(REACH_SHARE * allow_deg * 0.7 ** repeat, 1e-3)
-    back = int(min(i, math.ceil(need_deg / delta) + 1))
-    for k in range(1, back + 1):
-        r = min(k * delta, 89.0)
-        ahead.setdefault(i - k, []).append((np.asarray(target, float), math.cos(math.radians(r))))
+    stations = [(1, np.asarray(target, float), need_deg)] + list(profile or [])
+    back = 0
+    for J, _d, N in stations:
+        back = max(back, int(math.ceil(max(0.0, N - (J - 1) * delta) / delta)) + 1)
+    back = int(min(i, back))
+    for J, d, N in stations:
+        for j in range(-back, J - 1):
+            r = (J - 1 - j) * delta
+            if r >= min(89.0, N + 1e-9) and j >= 0:
+                continue                          # already met from where the plan stands
+            ahead.setdefault(i + j, []).append((d, math.cos(math.radians(min(r, 89.0)))))
     return back
+
+
+#: the demand profile looks this many section spans ahead (at most PROFILE_MAX_MM), in stations
+#: PROFILE_STATION_LAYERS × k_max apart
+PROFILE_SPANS, PROFILE_MAX_MM, PROFILE_STATION_LAYERS = 2.0, 60.0, 3
+
+
+def _demand_profile(part: Part, p0: np.ndarray, n0: np.ndarray, o: np.ndarray, span: float | None,
+                    alpha_eff: float, kmax: float, on_plate: np.ndarray) -> list:
+    """The directions the facets above the plane (p0, n0) need, station by station: for each
+    height band (PROFILE_STATION_LAYERS × k_max thick) up to PROFILE_SPANS section spans ahead,
+    the direction nearest n0 that makes every facet of the band near the section's axis
+    support-free. Returns [(J, d, angle from n0 in degrees)], J the fewest layers that reach the
+    band (its height / k_max); stops at the first band with no support-free direction (a real
+    overhang: the refusal or the steering handles it there)."""
+    span = float(span) if span else float(np.ptp(part.vertices, axis=0).max())
+    reach = min(PROFILE_MAX_MM, PROFILE_SPANS * max(span, 1.0))
+    c = part.centroids
+    h = (c - p0) @ n0
+    lateral = np.linalg.norm((c - o) - np.outer((c - o) @ n0, n0), axis=1)
+    real = ~part.virtual & ~on_plate
+    near = real & (h > 0) & (h <= reach) & (lateral <= 0.5 * span + h + 2 * kmax)
+    idx = np.flatnonzero(near)
+    if not len(idx):
+        return []
+    step = PROFILE_STATION_LAYERS * kmax
+    band = np.floor(h[idx] / step).astype(int)
+    out = []
+    for b in np.unique(band):
+        d, N = _needed_direction(part.face_normals[idx[band == b]], alpha_eff, [], n0)
+        if d is None:
+            break
+        J = max(1, int(math.ceil(b * step / kmax)))
+        if N > 1e-6:
+            out.append((J, d, N))
+    return out
 
 
 def _dedupe(normals: np.ndarray) -> np.ndarray:

@@ -69,7 +69,8 @@ def test_a_hull_obstacle_is_a_conservative_box():
         {"name": "fixture", "vertices": (box.centre + corners @ R.T).tolist()}]}})
     assert [s.name for s in Cell.from_calibration(cal).solids] == ["plate", "fixture"]
     with pytest.raises(ValueError):
-        Ur5Calibration.model_validate({"cell": {"obstacles": [{"name": "flat", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]}]}})
+        flat = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]
+        Ur5Calibration.model_validate({"cell": {"obstacles": [{"name": "flat", "vertices": flat}]}})
 
 
 def test_sweep_samples_joint_moves_and_keeps_the_waypoints():

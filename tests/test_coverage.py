@@ -12,7 +12,7 @@ from planner import errors
 from planner.params import PlanParams
 from planner.pipeline import plan_file
 from tests.conftest import run_checker
-from tests.meshgen import fin_block, ledge_column, y_shape
+from tests.meshgen import bent_column, fin_block, ledge_column, y_shape
 
 
 def _plan(tmp_path, mesh: trimesh.Trimesh, name: str, **params):
@@ -85,3 +85,16 @@ def test_orientation_auto_finds_the_base_that_plans(tmp_path):
     # the fin points up: the part stands 50 mm tall
     assert res.intake.part.bounds[1, 2] == pytest.approx(50.0, abs=1e-3)
     assert all("reason" in c for c in cands)
+
+
+@pytest.mark.slow
+def test_a_wide_bend_that_needs_early_tilt_plans(tmp_path):
+    """r = 12 mm round a 25 mm bend leaning 60°: the ring normals turn ≈ 1.15° a layer while the
+    thickness band allows ≈ 0.68° across the 24 mm section, so the layers have to start tilting
+    well before the bend. The look-ahead's demand profile (the directions the facets above need,
+    station by station) sets that lead at once; in the file's orientation (not laid down by
+    orientation auto) it plans, checker ok."""
+    mesh = bent_column(radius=12.0, lean_deg=60.0, bend_radius=25.0, straight=10.0, tail=8.0)
+    res, summary = _plan(tmp_path, mesh, "wide", orientation="flat")
+    assert summary["tilt_max_deg"] >= 14.0                     # the walls lean 60°: at least 15° - margin
+    assert res.report["sequence"]["backtracks"] > 0             # the look-ahead had to act
