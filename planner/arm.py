@@ -63,6 +63,8 @@ NEAREST_BEADS = 8
 ANCHOR_STRIDE = 16
 #: points evaluated at once against a hull obstacle's faces
 HULL_CHUNK = 8192
+#: each link's smallest distance (the report) is exact to this (mm); pass or fail is exact
+REPORT_TOL = 0.5
 #: configurations checked at once (bounds the temporaries to a few hundred MB)
 CHUNK = 20_000
 
@@ -116,6 +118,14 @@ class Box:
     R: np.ndarray
     half: np.ndarray
 
+    def lower_bound(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        """A lower bound of the signed distance of segments A→B (..., 3): the gap between the
+        box and the segment's bounding box in the box's own axes (−inf where they overlap)."""
+        a, b = (A - self.centre) @ self.R, (B - self.centre) @ self.R
+        gap = np.linalg.norm(np.maximum(np.maximum(np.minimum(a, b) - self.half, -self.half - np.maximum(a, b)), 0.0),
+                             axis=-1)
+        return np.where(gap > 0, gap, -np.inf)
+
     def sdf(self, p: np.ndarray) -> np.ndarray:
         """Signed distance (mm) of points (..., 3): negative inside."""
         q = np.abs((p - self.centre) @ self.R) - self.half
@@ -130,12 +140,21 @@ class Hull:
     name: str
     normals: np.ndarray
     offsets: np.ndarray
+    sphere: tuple = (np.zeros(3), np.inf)
+
+    def lower_bound(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        c, rad = self.sphere
+        mid, half = 0.5 * (A + B), 0.5 * np.linalg.norm(B - A, axis=-1)
+        return np.linalg.norm(mid - c, axis=-1) - half - rad
 
     @classmethod
     def of_points(cls, name: str, pts) -> Hull:
-        h = ConvexHull(np.asarray(pts, float))
+        pts = np.asarray(pts, float)
+        h = ConvexHull(pts)
         eq = h.equations                                       # n·x + c <= 0 inside, n unit
-        return cls(name, eq[:, :3].copy(), -eq[:, 3].copy())
+        c = pts[h.vertices].mean(axis=0)
+        return cls(name, eq[:, :3].copy(), -eq[:, 3].copy(),
+                   (c, float(np.linalg.norm(pts[h.vertices] - c, axis=1).max())))
 
     def sdf(self, p: np.ndarray) -> np.ndarray:
         """max over the faces of the plane distance: the signed distance inside, a lower bound
@@ -157,6 +176,12 @@ class Cylinder:
     radius: float
     z0: float
     z1: float
+
+    def lower_bound(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        c = np.array([self.x, self.y, 0.5 * (self.z0 + self.z1)])
+        rad = float(np.hypot(self.radius, 0.5 * (self.z1 - self.z0)))
+        mid, half = 0.5 * (A + B), 0.5 * np.linalg.norm(B - A, axis=-1)
+        return np.linalg.norm(mid - c, axis=-1) - half - rad
 
     def sdf(self, p: np.ndarray) -> np.ndarray:
         radial = np.hypot(p[..., 0] - self.x, p[..., 1] - self.y) - self.radius
@@ -292,7 +317,7 @@ class Cell:
         for k, solid in enumerate(self.solids, start=1):
             d = np.full((n, L), np.inf)
             # exact only where a link may fail or be the nearest to this solid (the report)
-            d[:, cell_links] = _segment_sdf(A[:, cell_links], B[:, cell_links], solid.sdf,
+            d[:, cell_links] = _segment_sdf(A[:, cell_links], B[:, cell_links], solid,
                                             r[cell_links], self.clearance) - r[cell_links]
             take(d, k)
         base = 1 + len(self.solids)
@@ -506,28 +531,39 @@ def _hull_points(pts: np.ndarray) -> np.ndarray:
 _G = (math.sqrt(5.0) - 1.0) / 2.0
 
 
-def _segment_sdf(A: np.ndarray, B: np.ndarray, sdf, r: np.ndarray, clearance: float) -> np.ndarray:
+def _segment_sdf(A: np.ndarray, B: np.ndarray, solid, r: np.ndarray, clearance: float) -> np.ndarray:
     """Smallest signed distance of segments A→B (n, L, 3) (capsule radii r (L,)) to a convex
-    solid. Exact (to golden-section accuracy) wherever it matters: where the capsule may come
-    within ``clearance``, and per link (column) on the rows that may hold its smallest value
-    (branch and bound on a bounding-sphere bound); elsewhere the value is that lower bound,
-    which lies above both."""
+    solid (its ``sdf`` and a cheap ``lower_bound``). Exact (to golden-section accuracy) wherever it
+    matters: where the capsule may come within ``clearance``, and per link (column) on the rows
+    that may hold its smallest value to within REPORT_TOL (branch and bound on the bounds);
+    elsewhere the value is a lower bound, which lies above both (less REPORT_TOL)."""
+    sdf = solid.sdf
     n, L = A.shape[:2]
-    A2, B2 = A.reshape(-1, 3), B.reshape(-1, 3)
-    ends = np.minimum(sdf(A2), sdf(B2)).reshape(n, L)
-    half = 0.5 * np.linalg.norm(B2 - A2, axis=1)
-    lower = (sdf(0.5 * (A2 + B2)) - half).reshape(n, L)
+    mid = 0.5 * (A + B)
+    half = 0.5 * np.linalg.norm(B - A, axis=-1)
     # consecutive rows are near each other (a dense path): exact at every ANCHOR_STRIDE-th row,
     # and the distance moves by at most the larger displacement of the two end points
     anchors = np.arange(0, n, ANCHOR_STRIDE)
+    ends_a = np.minimum(sdf(A[anchors]), sdf(B[anchors]))
     exact_a = _golden(A[anchors].reshape(-1, 3), B[anchors].reshape(-1, 3), sdf,
-                      ends[anchors].reshape(-1)).reshape(len(anchors), L)
-    near = np.minimum(np.rint(np.arange(n) / ANCHOR_STRIDE).astype(int), len(anchors) - 1)
-    disp = np.maximum(np.linalg.norm(A - A[anchors[near]], axis=-1), np.linalg.norm(B - B[anchors[near]], axis=-1))
-    lower = np.maximum(lower, exact_a[near] - disp)
-    lower[anchors] = exact_a
-    out = np.where(lower >= ends - 1e-6, ends, lower)     # the minimum at an end: exact
-    open_ = lower < ends - 1e-6
+                      ends_a.reshape(-1)).reshape(len(anchors), L)
+    # a cheap bound decides the rows that are far from the solid (most of them)
+    lower = solid.lower_bound(A, B)
+    thresh = np.maximum(clearance + r, exact_a.min(axis=0))[None, :] + 1e-9
+    close = lower < thresh
+    ends = np.full((n, L), np.inf)
+    if close.any():
+        rows, cols = np.nonzero(close)
+        ends[rows, cols] = np.minimum(sdf(A[rows, cols]), sdf(B[rows, cols]))
+        lower[rows, cols] = np.maximum(lower[rows, cols], sdf(mid[rows, cols]) - half[rows, cols])
+        near = np.minimum(np.rint(rows / ANCHOR_STRIDE).astype(int), len(anchors) - 1)
+        ar = anchors[near]
+        disp = np.maximum(np.linalg.norm(A[rows, cols] - A[ar, cols], axis=-1),
+                          np.linalg.norm(B[rows, cols] - B[ar, cols], axis=-1))
+        lower[rows, cols] = np.maximum(lower[rows, cols], exact_a[near, cols] - disp)
+    out = np.where(close & (lower >= ends - 1e-6), ends, lower)     # the minimum at an end: exact
+    open_ = close & (lower < ends - 1e-6)
+    ends[anchors] = ends_a
     out[anchors] = exact_a
     open_[anchors] = False
     need = open_ & (lower < clearance + r[None, :])
@@ -541,9 +577,9 @@ def _segment_sdf(A: np.ndarray, B: np.ndarray, sdf, r: np.ndarray, clearance: fl
             continue
         cand = cand[np.argsort(lower[cand, j])]
         best = min(float(ends[:, j].min()), float(out[~open_[:, j], j].min()) if (~open_[:, j]).any() else np.inf)
-        for a in range(0, len(cand), 256):
-            rows = cand[a:a + 256]
-            rows = rows[lower[rows, j] < best]
+        for a in range(0, len(cand), 1024):
+            rows = cand[a:a + 1024]
+            rows = rows[lower[rows, j] < best - REPORT_TOL]
             if not len(rows):
                 break
             out[rows, j] = _golden(A[rows, j], B[rows, j], sdf, ends[rows, j])
