@@ -397,7 +397,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 fails[i] = fails.get(i, 0) + 1
                 # the demand profile: what the facets above need, station by station, so the whole
                 # turn ahead is anticipated at once, not one failure at a time
-                profile = _demand_profile(part, p0, n0, o, span_prev, alpha_eff, kmax, plate_faces(part, p.plate_contact))
+                profile = (_demand_profile(part, p0, n0, o, span_prev, alpha_eff, kmax, plate_faces(part, p.plate_contact))
+                           if fails[i] == 1 else None)
                 back = _reach_back(ahead, i, target, need, allow, fails[i] - 1, profile=profile)
                 del layers[i - back:]
                 ledger.truncate(len(layers))
@@ -620,6 +621,9 @@ def _reach_back(ahead: dict, i: int, target: np.ndarray, need_deg: float, allow_
 #: the demand profile looks this many section spans ahead (at most PROFILE_MAX_MM), in stations
 #: PROFILE_STATION_LAYERS × k_max apart
 PROFILE_SPANS, PROFILE_MAX_MM, PROFILE_STATION_LAYERS = 2.0, 60.0, 3
+#: the profile follows one turn: it ends where the need falls by more than PROFILE_SLACK_DEG or
+#: the needed direction jumps by more than PROFILE_JUMP_DEG from one station to the next
+PROFILE_SLACK_DEG, PROFILE_JUMP_DEG = 0.5, 5.0
 
 
 def _demand_profile(part: Part, p0: np.ndarray, n0: np.ndarray, o: np.ndarray, span: float | None,
@@ -629,7 +633,8 @@ def _demand_profile(part: Part, p0: np.ndarray, n0: np.ndarray, o: np.ndarray, s
     the direction nearest n0 that makes every facet of the band near the section's axis
     support-free. Returns [(J, d, angle from n0 in degrees)], J the fewest layers that reach the
     band (its height / k_max); stops at the first band with no support-free direction (a real
-    overhang: the refusal or the steering handles it there)."""
+    overhang: the refusal or the steering handles it there) and where the turn ends (the need
+    falls, or the direction jumps: another branch)."""
     span = float(span) if span else float(np.ptp(part.vertices, axis=0).max())
     reach = min(PROFILE_MAX_MM, PROFILE_SPANS * max(span, 1.0))
     c = part.centroids
@@ -643,10 +648,17 @@ def _demand_profile(part: Part, p0: np.ndarray, n0: np.ndarray, o: np.ndarray, s
     step = PROFILE_STATION_LAYERS * kmax
     band = np.floor(h[idx] / step).astype(int)
     out = []
+    prev = None
     for b in np.unique(band):
         d, N = _needed_direction(part.face_normals[idx[band == b]], alpha_eff, [], n0)
         if d is None:
             break
+        # one turn at a time: where the need stops growing or jumps (another branch, a feature
+        # beyond the bend) the profile ends; what lies beyond is the next shortfall's business
+        if prev is not None and (N < prev[1] - PROFILE_SLACK_DEG or
+                                 math.degrees(math.acos(float(np.clip(d @ prev[0], -1, 1)))) > PROFILE_JUMP_DEG):
+            break
+        prev = (d, N)
         J = max(1, int(math.ceil(b * step / kmax)))
         if N > 1e-6:
             out.append((J, d, N))
