@@ -28,6 +28,7 @@ import shapely
 from shapely.geometry import Polygon
 
 import planner
+import tests.arm_oracle as arm_oracle
 from planner.machine_config import MachineConfig, NozzleModel, Ur5Calibration
 from planner.params import PlanParams
 from planner.pipeline import plan_file
@@ -480,28 +481,12 @@ def test_gcode_reproduces_the_toolpath(plan_dir, key):
 
 # --- 6. UR5 program --------------------------------------------------------------------------------
 
-DH_A = np.array([0.0, -0.425, -0.39225, 0.0, 0.0, 0.0]) * 1000.0
-DH_D = np.array([0.089159, 0.0, 0.0, 0.10915, 0.09465, 0.0823]) * 1000.0
-DH_ALPHA = np.array([math.pi / 2, 0.0, 0.0, math.pi / 2, -math.pi / 2, 0.0])
-
 
 def dh_fk(q: np.ndarray, frames: bool = False) -> np.ndarray:
-    """(n, 4, 4) flange poses (mm) of joint values q (n, 6): T = Π Rz(θ)·Tz(d)·Tx(a)·Rx(α);
-    with ``frames`` (n, 7, 3): the origins of DH frames 0..6."""
-    q = np.asarray(q, float)
-    T = np.broadcast_to(np.eye(4), (len(q), 4, 4)).copy()
-    origins = [T[:, :3, 3].copy()]
-    for j in range(6):
-        ct, st = np.cos(q[:, j]), np.sin(q[:, j])
-        ca, sa = math.cos(DH_ALPHA[j]), math.sin(DH_ALPHA[j])
-        A = np.zeros((len(q), 4, 4))
-        A[:, 0, 0], A[:, 0, 1], A[:, 0, 2], A[:, 0, 3] = ct, -st * ca, st * sa, DH_A[j] * ct
-        A[:, 1, 0], A[:, 1, 1], A[:, 1, 2], A[:, 1, 3] = st, ct * ca, -ct * sa, DH_A[j] * st
-        A[:, 2, 1], A[:, 2, 2], A[:, 2, 3] = sa, ca, DH_D[j]
-        A[:, 3, 3] = 1.0
-        T = T @ A
-        origins.append(T[:, :3, 3].copy())
-    return np.stack(origins, axis=1) if frames else T
+    """(n, 4, 4) flange poses (mm) of joint values q (n, 6): T = Π Rz(θ)·Tz(d)·Tx(a)·Rx(α) (the
+    oracle's FK, tests/arm_oracle.py); with ``frames`` (n, 7, 3): the origins of DH frames 0..6."""
+    F = arm_oracle.frames(q)
+    return F[:, :, :3, 3] if frames else F[:, 6]
 
 
 def rotvec_matrix(r: np.ndarray) -> np.ndarray:

@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 
+import tests.arm_oracle as arm_oracle
 from planner import ur5
 from planner.machine_config import Ur5Calibration
 from planner.toolpath_model import Move, Toolpath
@@ -23,13 +24,7 @@ def _toolpath() -> Toolpath:
 
 
 def _rodrigues(rv):
-    rv = np.asarray(rv, float)
-    th = np.linalg.norm(rv)
-    if th < 1e-12:
-        return np.eye(3)
-    k = rv / th
-    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + math.sin(th) * K + (1 - math.cos(th)) * K @ K
+    return arm_oracle.rotvec(rv)
 
 
 def test_nozzle_on_robot_puts_the_tcp_on_the_toolpath():
