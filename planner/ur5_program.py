@@ -219,40 +219,41 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
     return Ur5Program(tcp=tcp, flange=flange, q=path.q, toolpath=tp, calibration=cal, checks=checks)
 
 
-#: the viewer shows the robot at this many waypoints per layer, at most VIEWER_ARM_MAX in all
-VIEWER_ARM_PER_LAYER = 4
-VIEWER_ARM_MAX = 20_000
+#: the viewer gets every waypoint's joints up to this many waypoints (else evenly spaced ones)
+VIEWER_ARM_MAX = 120_000
 
 
 def viewer_arm(prog: Ur5Program):
-    """The robot for ``viewer.bin`` (:class:`planner.viewer_data.ArmView`): the link capsules at a
-    few waypoints of every layer, in the plate frame, with the table and the cell's boxes; None
-    for a robot that carries the part (its plate frame moves)."""
+    """The robot for ``viewer.bin`` (:class:`planner.viewer_data.ArmView`): the joints at every
+    waypoint (at most VIEWER_ARM_MAX, then evenly spaced ones and each layer's first), the DH
+    table, the link capsules in their DH frames, the base→plate transform, the table and the
+    cell's boxes (plate frame); None for a robot that carries the part (its plate frame moves)."""
     from .viewer_data import ArmView
     cal = prog.calibration
     if cal.mount != "nozzle_on_robot" or not len(prog.q):
         return None
     layer = prog.toolpath.layer
-    starts = np.flatnonzero(np.r_[True, np.diff(layer) != 0])
-    ends = np.r_[starts[1:], len(layer)]
-    per = max(1, min(VIEWER_ARM_PER_LAYER, VIEWER_ARM_MAX // max(len(starts), 1)))
-    sel = np.unique(np.concatenate([np.linspace(a, b - 1, per).round().astype(int) for a, b in zip(starts, ends)]))
-    if len(sel) > VIEWER_ARM_MAX:
-        sel = sel[np.linspace(0, len(sel) - 1, VIEWER_ARM_MAX).astype(int)]
+    n = len(layer)
+    sel = np.arange(n)
+    if n > VIEWER_ARM_MAX:
+        starts = np.flatnonzero(np.r_[True, np.diff(layer) != 0])
+        sel = np.unique(np.concatenate([np.linspace(0, n - 1, VIEWER_ARM_MAX).astype(int), starts]))
     cell = Cell.from_calibration(cal)
-    P = ur5.pose_to_matrix(np.asarray(cal.plate_pose, float))
-    Pi = _inv(P)
-    S = cell.segments(prog.q[sel])                                     # (A, K, 2, 3) base frame
-    S = S @ Pi[:3, :3].T + Pi[:3, 3]
+    Pi = _inv(ur5.pose_to_matrix(np.asarray(cal.plate_pose, float)))
+    dh = cell.dh
     boxes = [{"name": b.name, "center": (Pi[:3, :3] @ b.centre + Pi[:3, 3]).tolist(),
               "axes": (Pi[:3, :3] @ b.R).T.tolist(), "size": (2 * b.half).tolist()}
              for b in cell.solids if hasattr(b, "half")]
     up = Pi[:3, :3] @ np.array([0.0, 0.0, 1.0])
     table_point = Pi[:3, :3] @ np.array([0.0, 0.0, cell.table_z]) + Pi[:3, 3]
-    return ArmView(segments=S, layer=layer[sel], waypoint=sel, links=[(c.name, c.radius) for c in cell.links],
-                   cell={"frame": "plate", "base": Pi[:3, 3].tolist(), "table": {"point": table_point.tolist(),
-                                                                                  "normal": up.tolist()},
-                         "obstacles": boxes, "clearance_mm": cell.clearance})
+    header = {"frame": "plate", "base": Pi[:3, 3].tolist(), "to_plate": Pi.ravel().tolist(),
+              "dh": {"d": (dh.d * ur5.MM_PER_M).tolist(), "a": (dh.a * ur5.MM_PER_M).tolist(),
+                     "alpha": dh.alpha.tolist()},
+              "links": [{"name": c.name, "radius": c.radius, "fa": c.fa, "a": list(map(float, c.a)),
+                         "fb": c.fb, "b": list(map(float, c.b))} for c in cell.links],
+              "table": {"point": table_point.tolist(), "normal": up.tolist()},
+              "obstacles": boxes, "clearance_mm": cell.clearance}
+    return ArmView(q=prog.q[sel], layer=layer[sel], waypoint=sel, header=header)
 
 
 def _counts(reason: np.ndarray) -> str:

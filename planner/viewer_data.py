@@ -29,17 +29,20 @@ contour_position    uint16  (N, 3)   closed loops (first point not repeated), on
 contour_offsets     uint32  (C + 1,) loop j is contour_position[offsets[j]:offsets[j + 1]]
 contour_layer       uint16  (C,)     layer of each loop
 contour_kind        uint8   (C,)     0: boundary of the region R(S); 1: boundary of the hollow H(S)
-arm_segments        float32 (A·K, 6) the robot's link capsules [a, b] (mm, plate frame, not quantised)
-                                     at A sampled waypoints of K links each (sample-major)
-arm_sample_layer    uint16  (A,)     layer of each sampled waypoint (non-decreasing)
-arm_sample_waypoint uint32  (A,)     its index in the UR5 program
+arm_q               uint16  (A, 6)   the robot's joint values at A waypoints: q = offset + u · scale (rad)
+arm_sample_layer    uint16  (A,)     layer of each of those waypoints (non-decreasing)
+arm_sample_waypoint uint32  (A,)     its index in the UR5 program (increasing)
 =================== ======= ======== ===========================================================
 
 The three ``arm_*`` arrays are present when the plan has a UR5 program with the nozzle on the
-robot; header ``arm`` then names the links and radii (``links``), the table's plane and the
-cell's boxes (``table_z``, ``obstacles`` with centre, axes as rows, size; all plate frame) and the
-robot base's origin (``base``). Files without them (``counts.arm_samples`` 0 or absent) are
-valid.
+robot: every waypoint's joints up to 120,000 waypoints, else evenly spaced ones plus each
+layer's first. Header ``arm`` holds what a viewer needs to draw the links: ``dh`` (the DH table,
+``d`` and ``a`` in mm, ``alpha`` in rad: T_i = Rz(q_i) Tz(d_i) Tx(a_i) Rx(alpha_i)), ``links``
+(name, radius, and the capsule's ends ``a`` in DH frame ``fa`` and ``b`` in frame ``fb``, mm;
+frame 0 = the robot base, 6 = the flange), ``to_plate`` (the 4×4 base→plate transform, row
+major), ``q`` (``offset``, ``scale``), the table's plane (``table``: point, normal) and the
+cell's boxes (``obstacles``: centre, axes as rows, size), all in the plate frame, and ``base``.
+Files without them (``counts.arm_samples`` 0 or absent) are valid.
 
 Header ``layers[k]`` holds the plane (origin, unit normal = build direction, tilt from +Z in
 degrees), the thickness range [k_min, k_max] (mm) and the half-open ranges
@@ -85,12 +88,12 @@ ARRAYS: dict[str, tuple[str, int | None, str]] = {
     "contour_offsets": ("uint32", None, "contours+1"),
     "contour_layer": ("uint16", None, "contours"),
     "contour_kind": ("uint8", None, "contours"),
-    "arm_segments": ("float32", 6, "arm_capsules"),
+    "arm_q": ("uint16", 6, "arm_samples"),
     "arm_sample_layer": ("uint16", None, "arm_samples"),
     "arm_sample_waypoint": ("uint32", None, "arm_samples"),
 }
 #: arrays that may be left out (files without the robot arm)
-OPTIONAL = ("arm_segments", "arm_sample_layer", "arm_sample_waypoint")
+OPTIONAL = ("arm_q", "arm_sample_layer", "arm_sample_waypoint")
 KIND_REGION, KIND_HOLLOW = 0, 1
 
 
@@ -152,15 +155,14 @@ def layer_outlines(layers: Sequence, hollow) -> list[LayerOutline]:
 
 @dataclass
 class ArmView:
-    """The robot for the viewer: ``segments`` (A, K, 2, 3) link capsules (plate frame, mm) at A
-    sampled waypoints, their ``layer`` (A,) and ``waypoint`` (A,) indices, ``links`` [(name,
-    radius)], and ``cell`` (table_z, obstacles, base: plate frame) for the header."""
+    """The robot for the viewer: joint values ``q`` (A, 6) rad at A waypoints, their ``layer``
+    (A,) and ``waypoint`` (A,) indices, and ``header`` (the header's ``arm`` object without
+    ``q``: dh, links, to_plate, table, obstacles, base; see the module docstring)."""
 
-    segments: np.ndarray
+    q: np.ndarray
     layer: np.ndarray
     waypoint: np.ndarray
-    links: list[tuple[str, float]]
-    cell: dict = field(default_factory=dict)
+    header: dict = field(default_factory=dict)
 
 
 def build_viewer_data(part, layers: Sequence, hollow, toolpath, stats: Mapping[str, float] | None = None,
@@ -282,18 +284,20 @@ def pack_viewer_data(mesh_vertices, mesh_faces, path_pos, path_kind, path_layer,
     }
     arm_header = None
     if arm is not None and len(arm.layer):
-        seg = np.asarray(arm.segments, dtype=np.float64)
-        A, K = seg.shape[:2]
-        _finite("arm segments", seg)
+        q = np.asarray(arm.q, dtype=np.float64).reshape(-1, 6)
+        _finite("arm joints", q)
         al = np.asarray(arm.layer).ravel()
-        if seg.shape[2:] != (2, 3) or len(al) != A or len(arm.waypoint) != A or len(arm.links) != K:
-            raise ValueError("arm: segments (A, K, 2, 3), layer (A,), waypoint (A,) and K links expected")
-        if al.min() < 0 or al.max() >= L or (np.diff(al) < 0).any():
-            raise ValueError("arm: sample layers must be non-decreasing in 0..layers-1")
-        arrays["arm_segments"] = seg.reshape(A * K, 6).astype("<f4")
+        wp = np.asarray(arm.waypoint).ravel()
+        if len(al) != len(q) or len(wp) != len(q):
+            raise ValueError("arm: q (A, 6), layer (A,) and waypoint (A,) expected")
+        if al.min() < 0 or al.max() >= L or (np.diff(al) < 0).any() or (np.diff(wp) <= 0).any():
+            raise ValueError("arm: sample layers must be non-decreasing in 0..layers-1, waypoints increasing")
+        lo_q, hi_q = float(q.min()), float(q.max())
+        qs = (hi_q - lo_q) / Q_MAX if hi_q > lo_q else 1.0
+        arrays["arm_q"] = np.clip(np.rint((q - lo_q) / qs), 0, Q_MAX).astype("<u2")
         arrays["arm_sample_layer"] = al.astype("<u2")
-        arrays["arm_sample_waypoint"] = np.asarray(arm.waypoint).astype("<u4")
-        arm_header = {"links": [{"name": n, "radius": float(r)} for n, r in arm.links], **arm.cell}
+        arrays["arm_sample_waypoint"] = wp.astype("<u4")
+        arm_header = {**arm.header, "q": {"offset": lo_q, "scale": qs}}
     table, chunks, off = {}, [], 0
     for name, a in arrays.items():
         a = np.ascontiguousarray(a)
@@ -310,8 +314,7 @@ def pack_viewer_data(mesh_vertices, mesh_faces, path_pos, path_kind, path_layer,
         "quant": {"origin": lo3.tolist(), "scale": scale},
         "thickness_scale": tscale,
         "counts": {"mesh_vertices": len(mv), "mesh_triangles": len(mf), "path_points": P, "layers": L,
-                   "contours": len(loops), "arm_samples": len(arrays.get("arm_sample_layer", ())),
-                   "arm_capsules": len(arrays.get("arm_segments", ()))},
+                   "contours": len(loops), "arm_samples": len(arrays.get("arm_sample_layer", ()))},
         "arrays": table,
         "layers": hdr_layers,
         "stats": {str(k): float(v) for k, v in (stats or {}).items()
@@ -379,7 +382,7 @@ def read_viewer_data(buf) -> tuple[dict, dict[str, np.ndarray]]:
         _fail(f"schema is {header.get('schema')!r}, expected {SCHEMA_VIEWER!r}")
     try:
         counts = {k: header["counts"][k] for k in ("mesh_vertices", "mesh_triangles", "path_points", "layers", "contours")}
-        counts.update({k: header["counts"].get(k, 0) for k in ("arm_samples", "arm_capsules")})
+        counts["arm_samples"] = header["counts"].get("arm_samples", 0)
         table, layers = header["arrays"], header["layers"]
         origin = [float(x) for x in header["quant"]["origin"]]
         scale, tscale = float(header["quant"]["scale"]), float(header["thickness_scale"])
@@ -423,8 +426,8 @@ def read_viewer_data(buf) -> tuple[dict, dict[str, np.ndarray]]:
         _fail("contour_offsets must rise from 0 to the number of contour points")
     if counts["mesh_triangles"] and arrays["mesh_index"].max() >= counts["mesh_vertices"]:
         _fail("mesh_index refers past the last vertex")
-    if counts["arm_samples"] and counts["arm_capsules"] % counts["arm_samples"]:
-        _fail("arm_capsules is not a whole number of capsules per sample")
+    if counts["arm_samples"] and not isinstance(header.get("arm"), dict):
+        _fail("arm samples without a header 'arm' object")
     for name in ("path_layer", "contour_layer", "arm_sample_layer"):
         if len(arrays[name]) and arrays[name].max() >= counts["layers"]:
             _fail(f"{name} refers past the last layer")

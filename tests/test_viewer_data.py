@@ -269,25 +269,27 @@ def test_wrong_schema_garbled_header_and_misaligned_section(small_buf):
         read_viewer_data(_with_header(small_buf, header))
 
 
-def test_the_pipeline_file_carries_the_robot_at_sampled_waypoints(plan, pipeline_file):
-    """Issue 19: viewer.bin holds the link capsules at a few waypoints of every layer, in the plate
-    frame; the tool capsule ends nozzle_length above the sampled waypoint along its nozzle axis
-    (from the toolpath, independently of the arm code), and the first sample of each layer is in
-    that layer."""
-    res, tp = plan[0], plan[1]
+def test_the_pipeline_file_carries_the_robot_at_every_waypoint(plan, pipeline_file):
+    """Issue 19: viewer.bin holds the joints of every waypoint (small plans) with the DH table and
+    the link capsules in their DH frames; FK of those joints (the planner's) puts the tool
+    capsule's end nozzle_length above the waypoint along its nozzle axis, in the plate frame
+    (from the toolpath, independently of the arm code)."""
+    from planner import ur5
+    tp = plan[1]
     _, header, arrays = pipeline_file
     arm = header["arm"]
     names = [link["name"] for link in arm["links"]]
     assert names[:8] == ["base", "shoulder", "upper arm", "elbow", "forearm", "wrist 1", "wrist 2", "wrist 3"]
-    assert names[-1] == "tool" and header["counts"]["arm_samples"] >= len(res.layers)
-    K = len(names)
-    seg = arrays["arm_segments"].reshape(-1, K, 2, 3).astype(float)
+    assert names[-1] == "tool"
     wp = arrays["arm_sample_waypoint"].astype(int)
+    np.testing.assert_array_equal(wp, np.arange(len(tp)))            # every waypoint
     np.testing.assert_array_equal(arrays["arm_sample_layer"], tp.layer[wp])
-    assert set(np.unique(arrays["arm_sample_layer"])) == set(range(len(res.layers)))
-    tool_end = seg[:, -1, 1]
+    q = arm["q"]["offset"] + arrays["arm_q"].astype(float) * arm["q"]["scale"]
+    F = ur5.fk_all(q)
+    tool = arm["links"][-1]
+    to_plate = np.asarray(arm["to_plate"]).reshape(4, 4)
+    end = (to_plate @ F[:, tool["fb"]] @ np.append(tool["b"], 1.0))[:, :3]
     want = tp.pos[wp] + 56.0 * tp.axis[wp]
-    assert np.abs(tool_end - want).max() < 0.05
-    # the base stands where the plate pose puts the robot: (0, 400, 0) in the plate frame by default
-    assert np.allclose(seg[:, 0, 0], [0.0, 400.0, 0.0], atol=1e-3)
-    assert arm["table"]["normal"] == pytest.approx([0.0, 0.0, 1.0])
+    assert np.abs(end - want).max() < 0.5                             # uint16 joints
+    assert arm["dh"]["d"][0] == pytest.approx(89.159) and arm["table"]["normal"] == pytest.approx([0.0, 0.0, 1.0])
+    assert np.allclose(to_plate[:3, 3], [0.0, 400.0, 0.0])

@@ -214,32 +214,33 @@ def test_visibility_and_highlight(viewer_page):
 
 
 def test_the_robot_is_shown_at_a_waypoint_of_each_layer(browser, server):
-    """Issue 19: with ``arm`` visible the link capsules are drawn at the layer's sampled waypoints
-    (as the file gives them), follow the layer slider and the step within a layer, and the camera
-    frames the robot; without arm data nothing changes."""
+    """Issue 19: with ``arm`` visible the link capsules are drawn at any of the file's waypoints of
+    the current layer, placed by the viewer's forward kinematics of the joint values — checked
+    against the fixture's own FK — and follow the layer slider and the step within a layer."""
+    from viewer_fixture import arm_capsules, synthetic_arm, synthetic_plan
+    want = arm_capsules(synthetic_arm(synthetic_plan(layers=LAYERS))["q_float"])
     page = browser.new_page(viewport={"width": 900, "height": 650}, device_scale_factor=1)
     errors = []
     page.on("pageerror", lambda e: errors.append(str(e)))
     page.goto(f"{server}/ui/static/viewer-demo.html?src=/data/arm.bin")
     assert page.evaluate("window.viewerReady")["ok"]
     info = js(page, "() => window.hp.viewer.armInfo()")
-    assert info["available"] and not info["visible"] and info["samples"] == 2 * LAYERS
+    assert info["available"] and not info["visible"] and info["samples"] == 5 * LAYERS
     before = pixels(page)
     js(page, "() => window.hp.viewer.setVisible({ arm: true })")
-    shown = pixels(page)
-    assert changed(before, shown) > 0.02
-    seg = js(page, "() => Array.from(window.hp.data.arrays.arm_segments.slice(0, 18))")
+    assert changed(before, pixels(page)) > 0.02
     for k in (0, 17, LAYERS - 1):
         js(page, "k => window.hp.viewer.setLayer(k)", k)
-        a = js(page, "() => window.hp.viewer.setArmStep(0)")
-        b = js(page, "() => window.hp.viewer.setArmStep(1)")
-        assert a["layer"] == b["layer"] == k and a["layerSamples"] == 2 and b["waypoint"] > a["waypoint"]
-        assert a["links"][2]["a"] != b["links"][2]["a"]                   # the arm moved along the layer
-        assert [x["name"] for x in a["links"]] == ["base", "upper arm", "tool"]
-    js(page, "() => window.hp.viewer.setLayer(0)")
-    first = js(page, "() => window.hp.viewer.setArmStep(0)")
-    assert np.allclose(first["links"][0]["a"] + first["links"][0]["b"], seg[:6], atol=1e-4)
-    assert first["obstacles"] == ["camera post"]
+        for step in range(5):
+            a = js(page, "i => window.hp.viewer.setArmStep(i)", step)
+            assert a["layer"] == k and a["layerSamples"] == 5 and a["sample"] == 5 * k + step
+            got = np.array([[x["a"], x["b"]] for x in a["links"]])
+            assert np.abs(got - want[a["sample"]]).max() < 0.5       # uint16 joints: < 0.5 mm at the tool
+        assert [x["name"] for x in a["links"]] == ["upper arm", "forearm", "tool"]
+        assert a["obstacles"] == ["camera post"]
+    shot = pixels(page)
+    js(page, "() => window.hp.viewer.setArmStep(0)")
+    assert changed(shot, pixels(page)) > 0.001                        # the arm moved along the layer
     js(page, "() => window.hp.viewer.setVisible({ arm: false })")
     assert not js(page, "() => window.hp.viewer.armInfo()")["visible"]
     assert errors == []

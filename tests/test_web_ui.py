@@ -141,6 +141,10 @@ def test_upload_watch_progress_open_the_job_view_it_and_download(page, svc, tmp_
     assert page.locator("#viewer").screenshot() != shot_paths
     arm = page.evaluate("window.hollowprintViewer.armInfo()")
     assert arm["visible"] and "upper arm" in [x["name"] for x in arm["links"]]
+    step = page.locator("#robot-step")                                      # any waypoint of the layer
+    assert int(step.get_attribute("max")) + 1 == arm["layerSamples"] > 1
+    step.fill(str(arm["layerSamples"] - 1))
+    expect(page.locator("#arm-label")).not_to_have_text(f"robot at waypoint {arm['waypoint']} (layer {arm['layer'] + 1})")
     slider.fill("0")
     page.locator("#play-robot").click()
     page.wait_for_function("() => window.hollowprintViewer.armInfo().layer >= 2", timeout=10_000)

@@ -126,27 +126,65 @@ def synthetic_plan(layers: int = 50, loops: int = 10, points_per_loop: int = 48,
     }
 
 
-def synthetic_arm(plan: dict, per_layer: int = 2) -> dict:
-    """A stand-in robot for the viewer: per layer ``per_layer`` samples of three capsules — a
-    fixed column beside the part, an arm from its top to above the layer's first print point
-    (moving with it) and a tool down to 60 mm above that point along the layer normal."""
-    pos, kind, lay = plan["path_position"], plan["path_kind"], plan["path_layer"]
-    segs, layer, wp = [], [], []
-    for k, meta in enumerate(plan["layers"]):
+#: the stand-in robot: UR5 DH (mm, rad) and three capsules (frame, end, frame, end, radius)
+ARM_DH = {"d": [89.159, 0.0, 0.0, 109.15, 94.65, 82.3], "a": [0.0, -425.0, -392.25, 0.0, 0.0, 0.0],
+          "alpha": [np.pi / 2, 0.0, 0.0, np.pi / 2, -np.pi / 2, 0.0]}
+ARM_LINKS = [{"name": "upper arm", "radius": 60.0, "fa": 1, "a": [0.0, 0.0, 135.85], "fb": 2, "b": [0.0, 0.0, 135.85]},
+             {"name": "forearm", "radius": 46.0, "fa": 2, "a": [0.0, 0.0, 16.15], "fb": 3, "b": [0.0, 0.0, 16.15]},
+             {"name": "tool", "radius": 30.0, "fa": 6, "a": [0.0, 0.0, 0.0], "fb": 6, "b": [0.0, 0.0, 64.0]}]
+#: base -> plate: the plate 400 mm in front of the base (a pure translation)
+ARM_TO_PLATE = np.array([[1.0, 0, 0, 0], [0, 1.0, 0, 400.0], [0, 0, 1.0, 0], [0, 0, 0, 1.0]])
+
+
+def arm_fk(q: np.ndarray) -> np.ndarray:
+    """(n, 7, 4, 4) DH frames of joint values (n, 6), mm: the fixture's own forward kinematics."""
+    q = np.asarray(q, float).reshape(-1, 6)
+    T = np.broadcast_to(np.eye(4), (len(q), 4, 4)).copy()
+    out = [T.copy()]
+    for j in range(6):
+        ct, st = np.cos(q[:, j]), np.sin(q[:, j])
+        ca, sa = np.cos(ARM_DH["alpha"][j]), np.sin(ARM_DH["alpha"][j])
+        A = np.zeros((len(q), 4, 4))
+        A[:, 0, :] = np.stack([ct, -st * ca, st * sa, ARM_DH["a"][j] * ct], axis=1)
+        A[:, 1, :] = np.stack([st, ct * ca, -ct * sa, ARM_DH["a"][j] * st], axis=1)
+        A[:, 2, 1], A[:, 2, 2], A[:, 2, 3], A[:, 3, 3] = sa, ca, ARM_DH["d"][j], 1.0
+        T = T @ A
+        out.append(T.copy())
+    return np.stack(out, axis=1)
+
+
+def arm_capsules(q: np.ndarray) -> np.ndarray:
+    """(n, K, 2, 3) capsule ends in the plate frame for joint values (n, 6)."""
+    F = ARM_TO_PLATE @ arm_fk(q)
+    ends = []
+    for link in ARM_LINKS:
+        a = F[:, link["fa"]] @ np.append(link["a"], 1.0)
+        b = F[:, link["fb"]] @ np.append(link["b"], 1.0)
+        ends.append(np.stack([a[:, :3], b[:, :3]], axis=1))
+    return np.stack(ends, axis=1)
+
+
+def synthetic_arm(plan: dict, per_layer: int = 5) -> dict:
+    """A stand-in robot for the viewer: ``per_layer`` waypoints of every layer with joint values
+    that sweep the arm a little along the layer and from layer to layer."""
+    kind, lay = plan["path_kind"], plan["path_layer"]
+    q0 = np.array([-1.2944, -1.7858, -1.4889, 1.7039, -1.5708, 0.2764])
+    qs, layer, wp = [], [], []
+    L = len(plan["layers"])
+    for k in range(L):
         idx = np.flatnonzero((lay == k) & (kind == PRINT))
-        for j in np.linspace(0, len(idx) - 1, per_layer).round().astype(int):
-            p = pos[idx[j]]
-            n = np.asarray(meta["normal"])
-            top = p + 60.0 * n
-            elbow = top + np.array([0.0, 0.0, 120.0])
-            segs.append([[[p[0] - 250.0, p[1], 0.0], [p[0] - 250.0, p[1], 90.0]], [[p[0] - 250.0, p[1], 90.0], elbow.tolist()],
-                         [elbow.tolist(), top.tolist()]])
+        for s, j in enumerate(np.linspace(0, len(idx) - 1, per_layer).round().astype(int)):
+            qs.append(q0 + np.array([0.3 * s / per_layer, 0.2 * k / L, -0.1 * k / L, 0.0, 0.4 * s / per_layer, 0.0]))
             layer.append(k)
             wp.append(int(idx[j]))
-    return {"segments": np.asarray(segs, float), "layer": np.asarray(layer), "waypoint": np.asarray(wp),
-            "header": {"links": [{"name": "base", "radius": 30.0}, {"name": "upper arm", "radius": 20.0},
-                                 {"name": "tool", "radius": 12.0}],
-                       "frame": "plate", "table": {"point": [0.0, 0.0, -5.0], "normal": [0.0, 0.0, 1.0]},
+    q = np.asarray(qs)
+    lo, hi = float(q.min()), float(q.max())
+    scale = (hi - lo) / 65535.0
+    return {"q": np.clip(np.rint((q - lo) / scale), 0, 65535).astype("<u2"), "q_float": q,
+            "layer": np.asarray(layer), "waypoint": np.asarray(wp),
+            "header": {"dh": ARM_DH, "links": ARM_LINKS, "to_plate": ARM_TO_PLATE.ravel().tolist(),
+                       "q": {"offset": lo, "scale": scale}, "frame": "plate",
+                       "table": {"point": [0.0, 0.0, -5.0], "normal": [0.0, 0.0, 1.0]},
                        "obstacles": [{"name": "camera post", "center": [60.0, 60.0, 40.0],
                                       "axes": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "size": [20.0, 20.0, 80.0]}]}}
 
@@ -172,11 +210,10 @@ def encode_viewer_bin(plan: dict, *, thickness_scale: float = 0.001, stats: dict
         "contour_kind": plan["contour_kind"].astype("u1"),
     }
     if arm is not None:
-        A, K = arm["segments"].shape[:2]
-        arrays["arm_segments"] = arm["segments"].reshape(A * K, 6).astype("<f4")
+        arrays["arm_q"] = arm["q"]
         arrays["arm_sample_layer"] = arm["layer"].astype("<u2")
         arrays["arm_sample_waypoint"] = arm["waypoint"].astype("<u4")
-    dtypes = {"<u2": "uint16", "<u4": "uint32", "|u1": "uint8", "<f4": "float32"}
+    dtypes = {"<u2": "uint16", "<u4": "uint32", "|u1": "uint8"}
     specs, chunks, offset = {}, [], 0
     for name, arr in arrays.items():
         raw = np.ascontiguousarray(arr).tobytes()
@@ -192,7 +229,7 @@ def encode_viewer_bin(plan: dict, *, thickness_scale: float = 0.001, stats: dict
         "counts": {"mesh_vertices": len(arrays["mesh_position"]), "mesh_triangles": len(arrays["mesh_index"]),
                    "path_points": len(arrays["path_position"]), "layers": len(plan["layers"]),
                    "contours": len(arrays["contour_layer"]),
-                   **({"arm_samples": len(arm["layer"]), "arm_capsules": len(arrays["arm_segments"])} if arm else {})},
+                   **({"arm_samples": len(arm["layer"])} if arm else {})},
         "arrays": specs,
         "layers": plan["layers"],
         "stats": stats if stats is not None else {"material_saved_pct": 41.5, "print_time_s": 3600.0, "filament_mm": 12345.0},

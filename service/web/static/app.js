@@ -596,10 +596,15 @@ async function loadViewer(box, art, signal) {
     const hasArm = v.armInfo().available;
     const vis = { mesh: true, paths: true, contours: true, hollow: true, travel: false, ...(hasArm ? { arm: false } : {}) };
     const armLabel = h("output", { id: "arm-label" });
+    const armStep = h("input", { type: "range", id: "robot-step", min: "0", max: "0", step: "1", value: "0",
+                                 "aria-label": "Robot at waypoint of the layer", hidden: true });
     const showArm = () => {
       const a = v.armInfo();
+      armStep.hidden = !a.visible;
+      armStep.max = String(Math.max(0, (a.layerSamples || 1) - 1));
       armLabel.textContent = a.visible ? `robot at waypoint ${a.waypoint} (layer ${a.layer + 1})` : "";
     };
+    armStep.addEventListener("input", () => { v.setArmStep(Number(armStep.value)); showArm(); });
     const toggles = Object.keys(vis).map((k) => {
       const cb = h("input", { type: "checkbox", id: `show-${k}`, checked: vis[k] });
       cb.addEventListener("change", () => { vis[k] = cb.checked; v.setVisible({ ...vis }); showArm(); });
@@ -620,16 +625,18 @@ async function loadViewer(box, art, signal) {
         slider.value = String(k);
         showLayer(k);
         const a = v.setArmStep(step);
+        armStep.value = String(step);
         showArm();
-        if (++step >= Math.max(1, a.layerSamples)) { step = 0; k += 1; }
+        step += Math.max(1, Math.floor(a.layerSamples / 6));      // about six poses a layer
+        if (step >= Math.max(1, a.layerSamples)) { step = 0; k += 1; }
         if (k >= L) stopPlay();
       }, 120);
     });
-    slider.addEventListener("input", () => { v.setArmStep(0); showArm(); });
+    slider.addEventListener("input", () => { v.setArmStep(0); armStep.value = "0"; showArm(); });
     signal.addEventListener("abort", stopPlay);
     const controls = h("div", { class: "viewer-controls" },
       h("div", { class: "slider" }, h("label", { for: "layer-slider" }, "Layer"), slider, label),
-      mode, ...toggles, play, armLabel, h("button", { type: "button", class: "small", onclick: () => v.resetCamera() }, "Reset view"));
+      mode, ...toggles, play, armStep, armLabel, h("button", { type: "button", class: "small", onclick: () => v.resetCamera() }, "Reset view"));
     box.append(controls);
     status.textContent = `${fmt(data.header.counts.path_points, 0)} path points, ${L} layers · loaded in ${fmt((performance.now() - t0) / 1000, 2)} s`;
     status.dataset.ready = "1";

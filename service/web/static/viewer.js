@@ -8,8 +8,9 @@
 //   v.setArmStep(i); v.armInfo(); v.resetCamera(); v.resize(); v.dispose(); v.stats();
 //
 // The robot (files with arm_* arrays): with `arm` visible the UR5's link capsules are drawn at a
-// sampled waypoint of the current layer (setArmStep picks which of the layer's samples), with the
-// table and the cell's obstacle boxes; the camera then frames the robot and the part.
+// waypoint of the current layer (setArmStep picks which of the layer's waypoints), placed by
+// forward kinematics of the file's joint values with its DH table, with the table and the cell's
+// obstacle boxes; the camera then frames the robot and the part.
 //
 // ES module, no build step, no network: the page must map the bare specifier "three" with an
 // import map, e.g. <script type="importmap">{"imports":{"three":"/ui/static/vendor/three/three.module.min.js"}}</script>
@@ -137,12 +138,10 @@ export function parseViewerData(input) {
     contour_layer: ["uint16", [C]],
     contour_kind: ["uint8", [C]],
   };
-  // the robot's capsules at sampled waypoints: optional (absent in files without a UR5 program)
-  const A = counts.arm_samples ?? 0, AK = counts.arm_capsules ?? 0;
-  if (!isInt(A) || !isInt(AK) || (A > 0 && AK % A !== 0) || (A === 0 && AK !== 0)) {
-    corrupt(`header.counts.arm_samples ${JSON.stringify(A)} / arm_capsules ${JSON.stringify(AK)} are inconsistent`);
-  }
-  expected.arm_segments = ["float32", [AK, 6]];
+  // the robot's joints at waypoints: optional (absent in files without a UR5 program)
+  const A = counts.arm_samples ?? 0;
+  if (!isInt(A)) corrupt(`header.counts.arm_samples is ${JSON.stringify(A)}, expected a non-negative integer`);
+  expected.arm_q = ["uint16", [A, 6]];
   expected.arm_sample_layer = ["uint16", [A]];
   expected.arm_sample_waypoint = ["uint32", [A]];
   const dataStart = base + 12 + H;
@@ -186,13 +185,18 @@ export function parseViewerData(input) {
   if (P > 0 && maxOf(arrays.path_layer) >= L) corrupt(`path_layer refers to a layer beyond counts.layers = ${L}`);
   if (A > 0) {
     if (maxOf(arrays.arm_sample_layer) >= L) corrupt(`arm_sample_layer refers to a layer beyond counts.layers = ${L}`);
-    const links = header.arm?.links;
-    if (!Array.isArray(links) || links.length !== AK / A || !links.every((l) => Number.isFinite(l?.radius) && l.radius > 0)) {
-      corrupt(`header.arm.links must list ${AK / A} links with positive radii`);
+    const arm = header.arm;
+    const vec = (v) => Array.isArray(v) && v.length === 3 && v.every(Number.isFinite);
+    const six = (v) => Array.isArray(v) && v.length === 6 && v.every(Number.isFinite);
+    if (!arm || !arm.dh || !six(arm.dh.d) || !six(arm.dh.a) || !six(arm.dh.alpha)) corrupt("header.arm.dh must hold d, a and alpha (6 numbers each)");
+    if (!Array.isArray(arm.to_plate) || arm.to_plate.length !== 16 || !arm.to_plate.every(Number.isFinite)) corrupt("header.arm.to_plate must be 16 numbers");
+    if (!arm.q || !Number.isFinite(arm.q.offset) || !(Number.isFinite(arm.q.scale) && arm.q.scale > 0)) corrupt("header.arm.q needs offset and a positive scale");
+    const frameOk = (f) => Number.isInteger(f) && f >= 0 && f <= 6;
+    if (!Array.isArray(arm.links) || !arm.links.length ||
+        !arm.links.every((l) => Number.isFinite(l?.radius) && l.radius > 0 && frameOk(l.fa) && frameOk(l.fb) && vec(l.a) && vec(l.b))) {
+      corrupt("header.arm.links must list capsules (radius > 0, frames fa/fb in 0..6, ends a/b)");
     }
-    for (let i = 0; i < arrays.arm_segments.length; i++) if (!Number.isFinite(arrays.arm_segments[i])) corrupt("arm_segments holds non-finite values");
   }
-  if (C > 0 && maxOf(arrays.contour_layer) >= L) corrupt(`contour_layer refers to a layer beyond counts.layers = ${L}`);
   header.layers.forEach((ly, k) => {
     if (!ly || !isInt(ly.path_start) || !isInt(ly.path_end) || ly.path_start > ly.path_end || ly.path_end > P) {
       corrupt(`layer ${k} has a bad path range ${JSON.stringify([ly?.path_start, ly?.path_end])}`);
@@ -712,12 +716,13 @@ export function createViewer(container, options = {}) {
     buildGrid(lo, hi);
   }
 
-  /** The robot (plate frame, mm, world units): one capsule mesh per link, rebuilt per sample;
-   *  the table plane and the obstacle boxes; samples indexed by layer. */
+  /** The robot (plate frame, mm, world units): one capsule mesh per link, placed per waypoint by
+   *  forward kinematics; the table plane and the obstacle boxes; waypoints indexed by layer. */
   function buildArm(d) {
     const A = d.counts.arm_samples ?? 0;
     if (!A) return null;
-    const links = d.header.arm.links;
+    const hdr = d.header.arm;
+    const links = hdr.links;
     const K = links.length;
     const group = new THREE.Group();
     group.visible = false;
@@ -729,45 +734,66 @@ export function createViewer(container, options = {}) {
       group.add(m);
       return m;
     });
-    const extras = [];
-    const cell = d.header.arm;
-    for (const ob of cell.obstacles || []) {
-      const geo = new THREE.BoxGeometry(...ob.size);
-      const box = new THREE.Mesh(geo, new THREE.MeshPhongMaterial({ color: OBSTACLE_COLOR, transparent: true, opacity: 0.35 }));
+    for (const ob of hdr.obstacles || []) {
+      const box = new THREE.Mesh(new THREE.BoxGeometry(...ob.size), new THREE.MeshPhongMaterial({ color: OBSTACLE_COLOR, transparent: true, opacity: 0.35 }));
       const ax = ob.axes.map((r) => new THREE.Vector3().fromArray(r));
       box.matrixAutoUpdate = false;
       box.matrix.makeBasis(ax[0], ax[1], ax[2]).setPosition(...ob.center);
       box.name = ob.name;
       group.add(box);
-      extras.push(box);
     }
-    // first sample of each layer (samples are in layer order)
+    // first waypoint of each layer (the waypoints are in layer order)
     const layer = d.arrays.arm_sample_layer;
     const first = new Int32Array(d.counts.layers + 1).fill(-1);
     for (let i = A - 1; i >= 0; i--) first[layer[i]] = i;
     let next = A;
     for (let k = d.counts.layers; k >= 0; k--) { if (first[k] < 0) first[k] = next; else next = first[k]; }
-    const seg = d.arrays.arm_segments;
+    const arm = { group, meshes, mats, A, K, first, sample: -1, toPlate: new THREE.Matrix4().fromArray(hdr.to_plate).transpose() };
+    // frame the robot by its reach over a few waypoints
     const lo = new THREE.Vector3(Infinity, Infinity, Infinity), hi = new THREE.Vector3(-Infinity, -Infinity, -Infinity);
-    for (let i = 0; i < seg.length; i += 3) {
-      lo.min(new THREE.Vector3(seg[i], seg[i + 1], seg[i + 2]));
-      hi.max(new THREE.Vector3(seg[i], seg[i + 1], seg[i + 2]));
+    for (let s = 0; s < 16; s++) {
+      for (const c of capsulesAt(arm, Math.floor((s * (A - 1)) / 15), d)) { lo.min(c.a).min(c.b); hi.max(c.a).max(c.b); }
     }
     const rmax = links.reduce((a, l) => Math.max(a, l.radius), 0);
     lo.subScalar(rmax);
     hi.addScalar(rmax);
-    const t = cell.table;
+    const t = hdr.table;
     if (t && Array.isArray(t.point) && Array.isArray(t.normal)) {
       const size = Math.max(hi.x - lo.x, hi.y - lo.y, 400) * 1.6;
       const table = new THREE.Mesh(new THREE.PlaneGeometry(size, size), new THREE.MeshBasicMaterial({ color: TABLE_COLOR, transparent: true, opacity: 0.35, side: THREE.DoubleSide, depthWrite: false }));
-      table.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), new THREE.Vector3().fromArray(t.normal).normalize());
-      table.position.fromArray(t.point).add(new THREE.Vector3((lo.x + hi.x) / 2, (lo.y + hi.y) / 2, 0).projectOnPlane(new THREE.Vector3().fromArray(t.normal)));
+      const nrm = new THREE.Vector3().fromArray(t.normal).normalize();
+      table.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), nrm);
+      table.position.fromArray(t.point).add(new THREE.Vector3((lo.x + hi.x) / 2, (lo.y + hi.y) / 2, 0).projectOnPlane(nrm));
       table.name = "table";
       group.add(table);
-      extras.push(table);
     }
     scene.add(group);
-    return { group, meshes, mats, extras, A, K, first, sample: -1, lo, hi, center: lo.clone().add(hi).multiplyScalar(0.5), radius: Math.max(hi.distanceTo(lo) / 2, 1) };
+    return Object.assign(arm, { lo, hi, center: lo.clone().add(hi).multiplyScalar(0.5), radius: Math.max(hi.distanceTo(lo) / 2, 1) });
+  }
+
+  /** The link capsules at waypoint sample i: forward kinematics of its joints (DH, mm), the ends
+   *  taken to the plate frame. */
+  function capsulesAt(arm, i, d = data) {
+    const hdr = d.header.arm;
+    const uq = d.arrays.arm_q;
+    const { d: D, a: Aa, alpha } = hdr.dh;
+    const frames = [new THREE.Matrix4()];
+    const T = new THREE.Matrix4();
+    const step = new THREE.Matrix4();
+    for (let j = 0; j < 6; j++) {
+      const q = hdr.q.offset + uq[i * 6 + j] * hdr.q.scale;
+      const ct = Math.cos(q), st = Math.sin(q), ca = Math.cos(alpha[j]), sa = Math.sin(alpha[j]);
+      step.set(ct, -st * ca, st * sa, Aa[j] * ct,
+               st, ct * ca, -ct * sa, Aa[j] * st,
+               0, sa, ca, D[j],
+               0, 0, 0, 1);
+      T.multiply(step);
+      frames.push(T.clone());
+    }
+    return hdr.links.map((l) => ({
+      a: new THREE.Vector3().fromArray(l.a).applyMatrix4(frames[l.fa]).applyMatrix4(arm.toPlate),
+      b: new THREE.Vector3().fromArray(l.b).applyMatrix4(frames[l.fb]).applyMatrix4(arm.toPlate),
+    }));
   }
 
   function armSample(k) {
@@ -782,11 +808,9 @@ export function createViewer(container, options = {}) {
   function placeArm(i) {
     const arm = plan.arm;
     if (arm.sample === i) return;
-    const seg = data.arrays.arm_segments;
+    const caps = capsulesAt(arm, i);
     arm.meshes.forEach((m, j) => {
-      const o = (i * arm.K + j) * 6;
-      const a = new THREE.Vector3(seg[o], seg[o + 1], seg[o + 2]);
-      const b = new THREE.Vector3(seg[o + 3], seg[o + 4], seg[o + 5]);
+      const { a, b } = caps[j];
       const len = a.distanceTo(b);
       if (Math.abs(len - m.userData.length) > 1e-3) {
         m.geometry.dispose();
@@ -795,8 +819,6 @@ export function createViewer(container, options = {}) {
       }
       m.position.copy(a).add(b).multiplyScalar(0.5);
       if (len > 1e-9) m.quaternion.setFromUnitVectors(Y, b.clone().sub(a).divideScalar(len));
-      m.userData.a = a.toArray();
-      m.userData.b = b.toArray();
     });
     arm.sample = i;
   }
@@ -922,15 +944,12 @@ export function createViewer(container, options = {}) {
     const arm = plan.arm;
     const i = armSample(state.layer);
     if (state.visible.arm) placeArm(i);
-    const seg = data.arrays.arm_segments;
+    const caps = capsulesAt(arm, i);
     return {
       available: true, visible: state.visible.arm, samples: arm.A, sample: i,
       layer: data.arrays.arm_sample_layer[i], waypoint: data.arrays.arm_sample_waypoint[i],
       layerSamples: Math.max(0, arm.first[state.layer + 1] - arm.first[state.layer]),
-      links: data.header.arm.links.map((l, j) => {
-        const o = (i * arm.K + j) * 6;
-        return { name: l.name, radius: l.radius, a: Array.from(seg.slice(o, o + 3)), b: Array.from(seg.slice(o + 3, o + 6)) };
-      }),
+      links: data.header.arm.links.map((l, j) => ({ name: l.name, radius: l.radius, a: caps[j].a.toArray(), b: caps[j].b.toArray() })),
       obstacles: (data.header.arm.obstacles || []).map((o) => o.name),
     };
   }
