@@ -380,7 +380,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
         if accepted is None:
             extra = np.unique(np.concatenate(flagged)) if flagged else np.zeros(0, np.int64)
             in_way = np.setdiff1d(np.concatenate([nb, extra]), noise_b)
-            err = _infeasible(i, bp, p0, n0, in_way, alpha_eff, kmin, kmax, lo_pts, hi_pts, whole=part)
+            err = _infeasible(i, bp, p0, n0, in_way, alpha_eff, kmin, kmax, lo_pts, hi_pts, whole=part,
+                              reach=ahead.get(i))
             target, need = _needed_direction(bp.face_normals[in_way], alpha_eff, ahead.get(i, []), n0)
             if target is None and ahead.get(i):
                 # the reach constraints recorded for this layer contradict each other or its facets
@@ -732,8 +733,10 @@ def _what_would_print(patch: dict | None, cone_empty: bool) -> str:
     return where + how + " (segments and support: issue 15; orientation auto tries the other resting faces)."
 
 
-def _infeasible(i, part, p0, n0, facets, alpha_eff, kmin, kmax, lo_pts, hi_pts, whole: Part | None = None):
-    """The reason no next slicer exists, in words and numbers (``facets``: indices that constrain n)."""
+def _infeasible(i, part, p0, n0, facets, alpha_eff, kmin, kmax, lo_pts, hi_pts, whole: Part | None = None,
+                reach: list | None = None):
+    """The reason no next slicer exists, in words and numbers (``facets``: indices that constrain n;
+    ``reach``: the look-ahead's constraints on this layer)."""
     facets = np.unique(np.asarray(facets, np.int64))
     normals = part.face_normals[facets]
     cone = SupportCone.from_facets(normals, alpha_eff)
@@ -758,6 +761,23 @@ def _infeasible(i, part, p0, n0, facets, alpha_eff, kmin, kmax, lo_pts, hi_pts, 
             f"(α = {alpha_eff:g}°){where}: the part has a downward-facing feature there."
             + _what_would_print(facts.get("patch"), True), reason="cone_empty", **facts)
     tilt = math.degrees(math.acos(np.clip(need @ n0, -1, 1)))
+    if tilt <= allow:
+        # the facets alone are within reach of this layer: the look-ahead's lead or the band is what fails
+        if reach:
+            far = max(math.degrees(math.acos(float(np.clip(d @ n0, -1, 1)))) - math.degrees(math.acos(min(1.0, c)))
+                      for d, c in reach)
+            facts.update(reason="lead_infeasible", tilt_needed_deg=tilt, lead_needed_deg=far)
+            return InfeasibleSequence(
+                f"layer {i}: no feasible next slicer: its facets{where} need only {tilt:.2f}° of tilt, within the "
+                f"{allow:.2f}° a layer the thickness band [{kmin:g}, {kmax:g}] mm allows over the {span:.1f} mm section, "
+                f"but the look-ahead asks this layer to turn {far:.2f}° towards what the layers above need (the part "
+                f"turns faster ahead than the band allows from here), and no plane meets both."
+                + _what_would_print(facts.get("patch"), False), **facts)
+        facts.update(reason="band_infeasible", tilt_needed_deg=tilt)
+        return InfeasibleSequence(
+            f"layer {i}: no feasible next slicer: its facets{where} need only {tilt:.2f}° of tilt, but no plane keeps "
+            f"every point of the {span:.1f} mm section within the thickness band [{kmin:g}, {kmax:g}] mm above the "
+            f"previous layer without crossing it." + _what_would_print(facts.get("patch"), False), **facts)
     facts.update(reason="tilt_exceeds_band", tilt_needed_deg=tilt)
     return InfeasibleSequence(
         f"layer {i}: no feasible next slicer: the facets the next layer deposits{where} need the build direction to "
