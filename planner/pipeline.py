@@ -194,6 +194,8 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
 
 #: orientation = auto tries at most this many candidates (each a skeleton and a sequence)
 MAX_ORIENTATION_TRIES = 4
+#: share of the sequence's search budget an orientation candidate after the first gets
+LATER_EFFORT = 0.2
 
 
 def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, timings: dict):
@@ -227,7 +229,9 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
         t = time.perf_counter()
         say("sequence", 0.0, f"started {label}".strip())
         try:
-            seq = plan_sequence(it.part, sk, params,
+            # the first candidate gets the whole search budget, the others a fifth each
+            seq = plan_sequence(it.part, sk, params, effort=1.0 if not tried or all(
+                                    e["outcome"] == "does_not_fit" for e in tried) else LATER_EFFORT,
                                 progress=lambda f, m: say("sequence", f, f"{label}: {m}" if label else m))
         except InfeasibleSequence as exc:
             t_seq += time.perf_counter() - t

@@ -114,9 +114,19 @@ class _Cuts:
         return np.vstack(self.rows), np.concatenate(self.rhs)
 
 
+#: exact plane checks one sequence search may spend on re-plans (look-ahead and steering) before a
+#: blocked layer is refused as it stands: a count, not seconds, so the outcome does not depend on
+#: the machine (the s-column, the most searching of the shared plans, spends 14,640)
+SEARCH_BUDGET = 50_000
+
+
 def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
-                  progress: ProgressFn | None = None) -> SequenceResult:
+                  progress: ProgressFn | None = None, effort: float = 1.0) -> SequenceResult:
+    """The layer sequence (spec §2). ``effort`` scales SEARCH_BUDGET (the later orientation
+    candidates get less: a refusal should not take minutes)."""
     p = params
+    budget = max(1, int(SEARCH_BUDGET * effort))
+    checks = [0]
     kmin, kmax = p.k_min, p.k_max
     alpha_eff = p.overhang_angle - p.overhang_margin
     sin_eff = math.sin(math.radians(alpha_eff))
@@ -279,6 +289,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
 
         def exact(q, n):
             """Exact check of the plane (q, n): returns (ok, data)."""
+            checks[0] += 1
             s_fac = 1.0 / float(n @ n0)
             sP = (bp.vertices - q) @ n
             segP = section_segments(bp, q, n, s=sP)
@@ -391,6 +402,10 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                     del ahead[j]
                 target, need = _needed_direction(bp.face_normals[in_way], alpha_eff, [], n0)
             allow = err.details.get("tilt_allowed_deg", 0.0)
+            if checks[0] >= budget:
+                raise InfeasibleSequence(err.message + f" (the search spent its budget of {budget} plane checks on "
+                                         f"re-plans and steering before this layer)",
+                                         **err.details, search_budget_spent=True, plane_checks=checks[0])
             # a bend that turns faster than the band allows can be anticipated; a ledge cannot
             if (target is not None and i > 0 and backtracks < MAX_BACKTRACKS and need > 1e-6
                     and need <= BACKTRACK_MAX_RATIO * allow):
@@ -474,6 +489,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             break
     # normalise t so the last layer sits at t = 1 when the tip extension was used
     stats = {"layers": len(layers), "lp_solves": lp_solves, "backtracks": backtracks, "steer_attempts": steer_attempts,
+             "plane_checks": checks[0],
              "seconds": time.perf_counter() - t_start,
              "t_last": layers[-1].t if layers else 0.0}
     return SequenceResult(layers=layers, stats=stats)

@@ -98,3 +98,19 @@ def test_a_wide_bend_that_needs_early_tilt_plans(tmp_path):
     res, summary = _plan(tmp_path, mesh, "wide", orientation="flat")
     assert summary["tilt_max_deg"] >= 14.0                     # the walls lean 60°: at least 15° - margin
     assert res.report["sequence"]["backtracks"] > 0             # the look-ahead had to act
+
+
+def test_the_search_for_a_sequence_is_bounded(tmp_path, monkeypatch):
+    """Re-plans and steering spend a budget of exact plane checks (a count, so the outcome does
+    not depend on the machine); spent, the blocked layer is refused as it stands, saying so. The
+    later orientation candidates get a fifth of it each, so a refusal takes minutes at most."""
+    from planner import pipeline, sequence
+    assert pipeline.LATER_EFFORT < 1.0
+    monkeypatch.setattr(sequence, "SEARCH_BUDGET", 60)
+    mesh = bent_column(radius=12.0, lean_deg=60.0, bend_radius=25.0, straight=10.0, tail=8.0)
+    p = tmp_path / "wide.stl"
+    mesh.export(p)
+    with pytest.raises(errors.InfeasibleSequence) as exc:
+        plan_file(p, tmp_path / "out", PlanParams(orientation="flat"))
+    assert exc.value.details["search_budget_spent"] is True and exc.value.details["plane_checks"] >= 60
+    assert "spent its budget of 60 plane checks" in exc.value.message
