@@ -60,6 +60,14 @@ class NotManifold(MeshError):
     code = "mesh_not_manifold"
 
 
+class InwardNormals(MeshError):
+    """The face normals point into the part. Flipping them would plan the part the file means,
+    but the spec's checker reads the file's normals as given and would see every wall as an
+    overhang: the plan and its independent check would disagree, so the file is refused."""
+
+    code = "mesh_normals_inward"
+
+
 class TooLarge(MeshError):
     code = "mesh_too_large"
 

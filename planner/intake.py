@@ -124,21 +124,16 @@ def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") 
                                  euler=int(chi))
     genus = (2 - chi) // 2
 
-    # orientation: outward normals (positive volume)
+    # orientation: outward normals (positive volume). Inward ones are refused, not flipped: the
+    # spec's checker reads the file's normals as given, and a flipped plan would fail it
     vol = _volume(verts, faces)
     if vol < 0:
-        faces = faces[:, ::-1].copy()
-        vol = -vol
-        if not rims:
-            repairs.append({"repair": "inverted_normals", "message": "face normals pointed inwards: flipped"})
-        else:
-            # an open surface says nothing else about which side is material: the capped volume is
-            # taken as the part, but a checker that reads the file's normals as given disagrees
-            msg = ("the open surface's normals point into its capped volume: flipped so that the capped volume is "
-                   "the part; a checker that reads the file's normals as given will see the walls as overhangs — "
-                   "export the file with outward normals")
-            repairs.append({"repair": "inverted_normals", "message": msg})
-            warnings.append(msg)
+        what = ("the open surface's normals point into its capped volume" if rims else
+                "the mesh's face normals point inwards (its volume comes out negative)")
+        raise errors.InwardNormals(
+            f"{what}: every wall would read as an overhang. Export the file with outward normals "
+            "(in most CAD tools a setting of the STL export; PrusaSlicer, Meshmixer or Blender "
+            "\"recalculate outside\" fix it) and upload it again", volume=float(vol), open_rims=int(rims))
     scale = float(np.max(np.ptp(verts, axis=0)))
     # vol <= 1e-9 * scale**3, as cube roots: a Python float's ** raises OverflowError beyond ~1e308
     if not np.isfinite(vol) or np.cbrt(vol) <= 1e-3 * max(scale, 1e-12) or scale <= 0:

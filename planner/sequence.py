@@ -320,9 +320,17 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             above0 = ((seg0.edge_points - q) @ n) >= 0 if i > 0 else np.zeros(len(seg0.edge_points), bool)
             # the look-ahead's reach constraints of this layer
             bad_reach = [(d_a, c_a) for d_a, c_a in ahead.get(i, []) if float(n @ d_a) < c_a - 1e-9]
-            ok = not (bad_hi.any() or bad_lo.any() or bad_f.any() or above0.any() or bad_reach)
+            # near the top: leave at least k_min for the last layer (the LP has this as a cut; the
+            # offset scan needs it checked), measured at the highest point left above this plane
+            bad_top = None
+            if not final and top_v is not None and h_top < kmax + 2 * kmin:
+                rem, v_top = grid.highest(part, q, n)
+                if tol.top < rem < kmin + tol.top + 2 * eps_k:
+                    bad_top = v_top
+            ok = not (bad_hi.any() or bad_lo.any() or bad_f.any() or above0.any() or bad_reach or bad_top is not None)
             return ok, dict(segP=segP, sP=sP, k=k, dots=dots, pts=pts, bad_hi=bad_hi, bad_lo=bad_lo,
-                            bad_f=idx[bad_f], noise=noise, above0=above0, s_fac=s_fac, bad_reach=bad_reach)
+                            bad_f=idx[bad_f], noise=noise, above0=above0, s_fac=s_fac, bad_reach=bad_reach,
+                            bad_top=bad_top)
 
         accepted = None
         flagged: list[np.ndarray] = []
@@ -380,6 +388,10 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                     add_band(seg0.edge_points[d["above0"]], np.zeros((0, 3)), d["s_fac"])
                 for d_a, c_a in d["bad_reach"]:
                     add_cone(d_a[None, :], d["s_fac"], -c_a)
+                if d["bad_top"] is not None:
+                    x_t, y_t = xy(np.asarray(d["bad_top"], float)[None, :])
+                    h_t = float((np.asarray(d["bad_top"], float) - p0) @ n0)
+                    cuts.add(np.array([[1.0, x_t[0], y_t[0]]]), np.array([h_t - 1.5 * kmin - oh - eps_k]))
             if accepted is None and not final:
                 # the facets a layer deposits depend on where its plane lies (a thin slot can be
                 # crossed in one layer but not entered): scan the offset at search_tolerance steps

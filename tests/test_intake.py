@@ -188,3 +188,26 @@ def test_cli_bad_parameter(tmp_path):
     r = subprocess.run([sys.executable, "-m", "service.cli", "plan", "x.stl", "--out", str(tmp_path),
                         "--param", "layer_thickness_max=0.5"], capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "layer_thickness_max" in r.stderr and "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("open_top", [False, True])
+def test_inward_normals_are_refused_not_flipped(tmp_path, open_top):
+    """The spec's checker reads a file's normals as given: a flipped plan would fail it, so a
+    mesh (closed, or open like a vase) whose normals point into the part is refused, saying how
+    to fix the file (issue 14: the planner and the checker agree on every plan)."""
+    m = trimesh.creation.cylinder(radius=8.0, height=20.0, sections=48)
+    if open_top:
+        top = m.face_normals[:, 2] > 0.99
+        m.update_faces(~top)
+        m.remove_unreferenced_vertices()
+    m.invert()
+    p = tmp_path / "inv.stl"
+    m.export(p)
+    with pytest.raises(errors.InwardNormals) as exc:
+        intake_file(str(p), PlanParams())
+    assert exc.value.code == "mesh_normals_inward" and exc.value.user_error
+    assert "outward normals" in exc.value.message
+    assert ("open surface" in exc.value.message) == open_top
+    m.invert()                                              # the same file with outward normals plans
+    m.export(p)
+    assert intake_file(str(p), PlanParams()).part.volume > 0
