@@ -137,20 +137,10 @@ ARM_TO_PLATE = np.array([[1.0, 0, 0, 0], [0, 1.0, 0, 400.0], [0, 0, 1.0, 0], [0,
 
 
 def arm_fk(q: np.ndarray) -> np.ndarray:
-    """(n, 7, 4, 4) DH frames of joint values (n, 6), mm: the fixture's own forward kinematics."""
-    q = np.asarray(q, float).reshape(-1, 6)
-    T = np.broadcast_to(np.eye(4), (len(q), 4, 4)).copy()
-    out = [T.copy()]
-    for j in range(6):
-        ct, st = np.cos(q[:, j]), np.sin(q[:, j])
-        ca, sa = np.cos(ARM_DH["alpha"][j]), np.sin(ARM_DH["alpha"][j])
-        A = np.zeros((len(q), 4, 4))
-        A[:, 0, :] = np.stack([ct, -st * ca, st * sa, ARM_DH["a"][j] * ct], axis=1)
-        A[:, 1, :] = np.stack([st, ct * ca, -ct * sa, ARM_DH["a"][j] * st], axis=1)
-        A[:, 2, 1], A[:, 2, 2], A[:, 2, 3], A[:, 3, 3] = sa, ca, ARM_DH["d"][j], 1.0
-        T = T @ A
-        out.append(T.copy())
-    return np.stack(out, axis=1)
+    """(n, 7, 4, 4) DH frames of joint values (n, 6), mm: the tests' own forward kinematics
+    (tests/arm_oracle.py, the same UR5 table as ARM_DH), independent of the viewer's."""
+    from arm_oracle import frames
+    return frames(q)
 
 
 def arm_capsules(q: np.ndarray) -> np.ndarray:
