@@ -127,6 +127,10 @@ def intake_raw(raw: RawMesh, sha256: str, params: PlanParams, source: str = "") 
     # orientation: outward normals (positive volume). Inward ones are refused, not flipped: the
     # spec's checker reads the file's normals as given, and a flipped plan would fail it
     vol = _volume(verts, faces)
+    if vol < 0 and mesh.metadata.get("winding_flipped_share", 0.0) > 0.5:
+        # the winding repair turned most of the file's faces over: the file's own majority points out
+        faces = faces[:, ::-1].copy()
+        vol = -vol
     if vol < 0:
         what = ("the open surface's normals point into its capped volume" if rims else
                 "the mesh's face normals point inwards (its volume comes out negative)")
@@ -344,7 +348,16 @@ def _repair(mesh: trimesh.Trimesh, repairs: list, allowed: bool) -> trimesh.Trim
     if len(mesh.faces) and not mesh.is_winding_consistent:
         if not allowed:
             raise errors.MeshError("the faces' winding is inconsistent and repair is disabled")
+        before = mesh.faces.copy()
         trimesh.repair.fix_winding(mesh)
+        after = mesh.faces
+        same = np.zeros(len(after), bool)
+        for r in range(3):                                   # the same cyclic order: not flipped
+            same |= np.all(np.roll(before, r, axis=1) == after, axis=1)
+        area = mesh.area_faces
+        # the share of the file's face area the fix turned over: more than half, and the
+        # orientation that comes out is the fix's choice, not the file's (see intake_raw)
+        mesh.metadata["winding_flipped_share"] = float(area[~same].sum() / max(area.sum(), 1e-300))
         repairs.append({"repair": "fixed_winding", "message": "made the faces' winding consistent"})
     return mesh
 
