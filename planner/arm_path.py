@@ -24,8 +24,6 @@ from .arm import Cell, Clearance, Printed, sweep
 
 #: waypoints solved per inverse-kinematics batch
 IK_CHUNK = 20_000
-#: branch bits as words (index k = 4*shoulder + 2*wrist + elbow, see planner.ur5)
-_BITS = (("shoulder left", "shoulder right"), ("wrist up", "wrist down"), ("elbow up", "elbow down"))
 
 
 def branch_name(k: int) -> str:

@@ -256,11 +256,6 @@ def viewer_arm(prog: Ur5Program):
     return ArmView(q=prog.q[sel], layer=layer[sel], waypoint=sel, header=header)
 
 
-def _counts(reason: np.ndarray) -> str:
-    vals, cnt = np.unique(reason[reason != ""], return_counts=True)
-    return "Failing waypoints: " + ", ".join(f"{v} {c}" for v, c in zip(vals, cnt)) if len(vals) else ""
-
-
 def write_ur5_program(prog: Ur5Program, out_dir: Path) -> Path:
     """``ur5_program.json`` (or ``.npz`` above JSON_MAX_WAYPOINTS), columnar like the toolpath.
 
