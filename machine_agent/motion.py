@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from planner.toolpath_model import Move
+from planner.toolpath_model import Move, deposits
 
 from .program import UrProgram
 
@@ -65,7 +65,7 @@ def layer_motions(prog: UrProgram, layer: int, max_speed: float, travel_speed: f
         return []
     out: list[Travel | PrintLoop] = []
     kinds = prog.kind[idx]
-    printing = (kinds == int(Move.PRINT)) & (prog.e[idx] > 0)
+    printing = deposits(kinds) & (prog.e[idx] > 0)
     i = 0
     while i < len(idx):
         j = i

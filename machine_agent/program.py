@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from planner.toolpath_model import Move
+from planner.toolpath_model import Move, deposits
 from planner.ur5_program import SCHEMA_UR5
 
 MAX_BYTES = 2 * 1024**3
@@ -98,6 +98,6 @@ def _validate(header: dict, cols: dict) -> UrProgram:
         raise ProgramRejected("program holds unknown move kinds")
     if np.any(np.diff(layer) < 0) or layer.min() < 0:
         raise ProgramRejected("program layers are not in ascending order")
-    if np.any(e[kind != int(Move.PRINT)] > 0):
+    if np.any(e[~deposits(kind)] > 0):
         raise ProgramRejected("program extrudes on a non-printing move")
     return UrProgram(tcp, q, speed, e, rate, kind, layer, header)

@@ -26,7 +26,7 @@ from planner import ur5
 from planner.arm import Cell, Printed
 from planner.arm_path import check_configurations, plan_joint_path
 from planner.machine_config import Ur5Calibration
-from planner.toolpath_model import Move
+from planner.toolpath_model import DEPOSITS, deposits
 
 from .program import UrProgram
 
@@ -60,7 +60,7 @@ def cell_of(cal: Ur5Calibration) -> Cell:
 
 def printed_of(prog: UrProgram) -> Printed:
     """The part a program deposits, from its print moves (see :class:`planner.arm.Printed`)."""
-    return Printed.from_tcp(ur5.pose_to_matrix(prog.tcp), prog.kind, prog.layer, int(Move.PRINT))
+    return Printed.from_tcp(ur5.pose_to_matrix(prog.tcp), prog.kind, prog.layer, DEPOSITS)
 
 
 def _refuse_clearance(prog: UrProgram, cl, index, what: str, offset: int = 0) -> None:
@@ -166,7 +166,7 @@ def printed_top_plane(prog: UrProgram, cal: Ur5Calibration, from_layer: int) -> 
         T = ur5.pose_to_matrix(np.asarray(cal.plate_pose, float))
         n = T[:3, 2]
         return n, float(n @ T[:3, 3])
-    sel = np.flatnonzero((prog.layer == from_layer - 1) & (prog.kind == int(Move.PRINT)))
+    sel = np.flatnonzero((prog.layer == from_layer - 1) & deposits(prog.kind))
     if len(sel) == 0:
         sel = np.flatnonzero(prog.layer == from_layer - 1)
     if len(sel) == 0:

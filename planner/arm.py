@@ -400,9 +400,10 @@ class Printed:
     waypoint's bead runs from the previous waypoint to it.
     """
 
-    def __init__(self, pos, kind, layer, normal, print_kind: int) -> None:
+    def __init__(self, pos, kind, layer, normal, print_kind) -> None:
         pos, layer = np.asarray(pos, float), np.asarray(layer, np.int64)
-        pr = np.flatnonzero(np.asarray(kind) == print_kind)
+        # ``print_kind``: the move kind (or kinds: the part's and the support's) that lays a bead
+        pr = np.flatnonzero(np.isin(np.asarray(kind), np.atleast_1d(print_kind)))
         pr = pr[pr > 0]
         self.a, self.b, self.bead_layer = pos[pr - 1], pos[pr], layer[pr]
         layers, first_any = np.unique(layer, return_index=True)
@@ -425,7 +426,7 @@ class Printed:
         self._tree = None
 
     @classmethod
-    def from_tcp(cls, tcp_mm: np.ndarray, kind, layer, print_kind: int) -> Printed:
+    def from_tcp(cls, tcp_mm: np.ndarray, kind, layer, print_kind) -> Printed:
         """From UR TCP poses (m, 4, 4) (mm): the layer normal is the TCP's −z."""
         return cls(tcp_mm[:, :3, 3], kind, layer, -tcp_mm[:, :3, 2], print_kind)
 

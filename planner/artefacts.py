@@ -17,7 +17,7 @@ import shapely
 from shapely.geometry import Polygon
 from shapely.geometry.polygon import orient
 
-from .constants import SCHEMA_INTAKE, SCHEMA_LAYERS, SCHEMA_SKELETON
+from .constants import SCHEMA_INTAKE, SCHEMA_LAYERS, SCHEMA_LAYERS_2, SCHEMA_SKELETON
 from .frames import plane_frame
 from .intake import Intake
 from .params import PlanParams
@@ -25,6 +25,8 @@ from .sequence import Layer
 from .skeleton import Skeleton
 
 DIGITS = 7
+#: a segment's closed sub-mesh, a file of the plan folder (spec §3b, schema /2)
+SEGMENT_MESH = "segment_{}.stl"
 #: polygons are snapped to this grid (mm) before they are written
 SNAP = 1e-6
 
@@ -79,9 +81,13 @@ def geometry_3d(geom, origin, normal) -> list[dict]:
 
 
 def layers_doc(intake: Intake, params: PlanParams, layers: list[Layer], materials: list | None = None,
-               regions: list | None = None) -> dict:
+               regions: list | None = None, support: list | None = None) -> dict:
     """``materials[i]``: M(S) of layer i as a 2-D shapely geometry (None: solid, M = R);
-    ``regions[i]``: R(S) as the valid 2-D geometry the hollowing used (None: the section's loops)."""
+    ``regions[i]``: R(S) as the valid 2-D geometry the hollowing used (None: the section's loops);
+    ``support[i]``: the support material of layer i (2-D, spec §2c). A plan with support is written
+    as schema ``hollowprint.layers/2`` (one segment on the plate, ``support_material`` on every
+    layer); one without stays ``hollowprint.layers/1``."""
+    with_support = support is not None and any(g is not None and not g.is_empty for g in support)
     part = intake.part
     out = []
     for j, L in enumerate(layers):
@@ -100,14 +106,21 @@ def layers_doc(intake: Intake, params: PlanParams, layers: list[Layer], material
             "material": material,
             "volume": round(L.volume, 6),
         })
-    return {
-        "schema": SCHEMA_LAYERS,
+        if with_support:
+            out[-1]["segment"] = 0
+            out[-1]["support_material"] = geometry_3d(support[j], L.origin, L.normal)
+    doc = {
+        "schema": SCHEMA_LAYERS_2 if with_support else SCHEMA_LAYERS,
         "units": "mm",
         "params": params.resolved().model_dump(mode="json"),
         "mesh": {"sha256": intake.sha256, "volume": round(part.volume, 6), "bounds": _r(part.bounds),
                  "transform": _r(intake.transform)},
         "layers": out,
     }
+    if with_support:
+        doc["segments"] = [{"index": 0, "parent": None, "base": {"origin": [0.0, 0.0, 0.0], "normal": [0.0, 0.0, 1.0]},
+                            "mesh": SEGMENT_MESH.format(0), "note": "one segment: the whole part, from the plate (spec §2b)"}]
+    return doc
 
 
 @contextmanager
@@ -127,6 +140,16 @@ def atomic_file(path: Path):
         except OSError:
             pass
         raise
+
+
+def write_segment_mesh(path: Path, part) -> Path:
+    """A segment's sub-mesh (the part's real faces, plate frame) as binary STL, atomically."""
+    import trimesh
+    real = ~np.asarray(part.virtual, bool)
+    m = trimesh.Trimesh(part.vertices, part.faces[real], process=False)
+    with atomic_file(path) as f:
+        f.write(m.export(file_type="stl"))
+    return Path(path)
 
 
 def write_json(path: Path, doc: dict) -> None:

@@ -23,6 +23,9 @@ class Tolerances:
 tol = Tolerances()
 
 SCHEMA_LAYERS = "hollowprint.layers/1"
+#: spec §3b: a plan with support (§2c) or segments (§2b); readers accept both
+SCHEMA_LAYERS_2 = "hollowprint.layers/2"
+SCHEMAS_LAYERS = (SCHEMA_LAYERS, SCHEMA_LAYERS_2)
 SCHEMA_INTAKE = "hollowprint.intake/1"
 SCHEMA_SKELETON = "hollowprint.skeleton/1"
 SCHEMA_REPORT = "hollowprint.report/1"

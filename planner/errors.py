@@ -92,6 +92,14 @@ class InfeasibleSequence(PlanError):
     code = "sequence_infeasible"
 
 
+class SupportImpossible(InfeasibleSequence):
+    """An overhang no direction prints support-free cannot be held by support either (spec §2c):
+    it is deposited by the first layer, or the support under it would have to be printed where
+    the layer planes cross. The details name the patch."""
+
+    code = "support_impossible"
+
+
 class VerificationFailed(PlanError):
     """The planner's own check of a finished plan found a violation (a bug, not bad input)."""
 

@@ -46,7 +46,7 @@ import numpy as np
 
 from .errors import PlanError
 from .machine_ac import AcMachine, inverse
-from .toolpath_model import Move, Toolpath
+from .toolpath_model import Move, Toolpath, deposits
 
 SCHEMA_GCODE = "hollowprint.gcode/1"
 XYZ_DECIMALS = 4
@@ -118,6 +118,10 @@ class MachineProgram:
     has_f: np.ndarray
     layer_start: np.ndarray
     layer: np.ndarray
+    #: (m,) bool: the first support move after a non-support deposit or layer start, and the first
+    #: part move after support (comment lines ``; support`` / ``; part`` before them, as slicers' ;TYPE:)
+    type_start: np.ndarray | None = None
+    support: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.a)
@@ -185,7 +189,7 @@ def machine_program(toolpath: Toolpath, machine: AcMachine, a_prev: float = 0.0,
     held = held_axes(toolpath)
     xyz, a, c = inverse(machine, toolpath.pos, held, a_prev, c_prev, layer=toolpath.layer)
     m = len(toolpath)
-    printing = toolpath.kind == Move.PRINT
+    printing = deposits(toolpath.kind)
     e_cum = _quantise(np.cumsum(np.where(printing, toolpath.e, 0.0)), E_DECIMALS)
     e_q = np.diff(e_cum, prepend=np.int64(0))
     qxyz = _quantise(xyz, XYZ_DECIMALS)
@@ -200,7 +204,21 @@ def machine_program(toolpath: Toolpath, machine: AcMachine, a_prev: float = 0.0,
         has_x=_changed(qxyz[:, 0]), has_y=_changed(qxyz[:, 1]), has_z=_changed(qxyz[:, 2]),
         has_a=_changed(qa) & may_rotate, has_c=_changed(qc) & may_rotate,
         has_e=printing, has_f=_changed(qf),
-        layer_start=_changed(toolpath.layer), layer=toolpath.layer)
+        layer_start=_changed(toolpath.layer), layer=toolpath.layer, **_types(toolpath))
+
+
+def _types(toolpath: Toolpath) -> dict:
+    """Where the deposit type changes between part and support (only in plans with support)."""
+    sup = toolpath.kind == Move.SUPPORT
+    if not sup.any():
+        return {}
+    dep = np.flatnonzero(deposits(toolpath.kind))
+    start = np.zeros(len(toolpath), bool)
+    if len(dep):
+        prev = np.r_[False, sup[dep][:-1]]
+        new_layer = np.r_[True, toolpath.layer[dep][1:] != toolpath.layer[dep][:-1]]
+        start[dep] = (sup[dep] != prev) | (new_layer & sup[dep])
+    return {"type_start": start, "support": sup}
 
 
 # --- formatting ---------------------------------------------------------------------------------
@@ -230,6 +248,9 @@ def format_moves(prog: MachineProgram, start: int, stop: int) -> str:
     prefix = [""] * (stop - start)
     for i, layer in zip(np.flatnonzero(prog.layer_start[sl]).tolist(), prog.layer[sl][prog.layer_start[sl]].tolist()):
         prefix[i] = f"; layer {layer}\n"
+    if prog.type_start is not None:
+        for i in np.flatnonzero(prog.type_start[sl]).tolist():
+            prefix[i] += "; support\n" if prog.support[start + i] else "; part\n"
     lines = [p + "G1" + x + y + z + a + c + e + f for p, x, y, z, a, c, e, f in zip(prefix, *cols)]
     return "\n".join(lines) + "\n" if lines else ""
 

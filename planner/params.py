@@ -42,6 +42,11 @@ class PlanParams(BaseModel):
     overhang_feature: float | None = Field(
         None, ge=0, le=10, description="mm: overhang patches too narrow to hold a disc of this diameter are "
                                        "tessellation noise, not overhangs (default R0/4)")
+    support: Literal["minimal", "none"] = Field(
+        "minimal", description="minimal: print support only under the overhang patches no orientation or direction "
+                               "prints support-free (spec §2c); none: refuse such a part, naming the patch")
+    support_density: float = Field(0.2, gt=0.05, le=1.0, description="share of the support's area its sparse lines "
+                                                                      "fill (the interface under the part is dense)")
 
     # --- intake ---
     units: Units = Field("mm", description="unit of the file's coordinates")

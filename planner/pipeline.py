@@ -29,8 +29,10 @@ from .previews import render_previews
 from .self_check import check_toolpath, verify_hollow
 from .sequence import Layer, plan_sequence
 from .skeleton import Skeleton, extract_skeleton
+from .support import INTERFACE_LAYERS, SupportPlan, plan_support, support_paths, verify_support
 from .toolpath import LOOPS_SHARE, LayerLoops, filament_mass, plan_toolpath, print_time
 from .toolpath_io import write_toolpath
+from .toolpath_model import Move
 from .ur5_program import build_ur5_program, viewer_arm, write_ur5_program
 from .verify import verify_layers
 from .viewer_data import FILE_NAME as VIEWER_FILE
@@ -136,8 +138,16 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         files["skeleton"] = _write(out, "skeleton", artefacts.skeleton_doc(sk))
 
         t = stage("verify")
-        check = verify_layers(intake.part, layers, params)
-        done("verify", t, "no violation")
+        supported = seq.stats.get("supported_layers", 0) > 0
+        check = verify_layers(intake.part, layers, params, support=supported)
+        overhang = check.pop("_overhang", None)
+        sp, scheck = SupportPlan.none(len(layers)), None
+        if overhang is not None and overhang[0]:
+            say("verify", 0.5, f"support under {len(overhang[0])} overhang patches")
+            sp = plan_support(intake.part, layers, *overhang, params)
+            scheck = verify_support(intake.part, layers, sp, *overhang, params)
+        done("verify", t, "no violation" + (f"; support on {sp.stats['layers']} layers, "
+                                            f"{sp.stats['volume_mm3']:.1f} mm³" if sp.any else ""))
 
         t = stage("hollow")
         hol = hollow_layers(intake.part, layers, params)
@@ -145,7 +155,9 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         done("hollow", t, f"{params.hollow_mode}: {100 * hcheck['hollow_volume'] / intake.part.volume:.1f} % hollow, "
                           f"floor {hol.floor_layers}, roof {hol.roof_layers} layers")
         layers_doc = artefacts.layers_doc(intake, params, layers, [h.material for h in hol.layers],
-                                          [h.region for h in hol.layers])
+                                          [h.region for h in hol.layers], support=sp.polygons if sp.any else None)
+        if sp.any:
+            files["segment_0"] = artefacts.write_segment_mesh(out / artefacts.SEGMENT_MESH.format(0), intake.part)
         files["layers"] = _write(out, "layers", layers_doc)
 
         t = stage("toolpath")
@@ -155,8 +167,9 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
             loops = loops_mapper(materials, params.nozzle_diameter, lambda f, m: say("toolpath", LOOPS_SHARE * f, m))
             share = LOOPS_SHARE
         tp = plan_toolpath(layers, materials, params, loops=loops,
-                           progress=lambda f, m: say("toolpath", share + (1.0 - share) * f, m))
-        tcheck = check_toolpath(tp, layers, hol, params)
+                           progress=lambda f, m: say("toolpath", share + (1.0 - share) * f, m),
+                           support=[support_paths(sp, j, params) for j in range(len(layers))] if sp.any else None)
+        tcheck = check_toolpath(tp, layers, hol, params, support=sp.polygons if sp.any else None)
         files["toolpath"] = write_toolpath(tp, out)
         done("toolpath", t, f"{len(tp)} moves, {tp.meta['loops']} loops, filament {tp.e.sum() / 1000:.2f} m")
 
@@ -186,7 +199,7 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         raise
 
     report = build_report(intake, sk, layers, params, seq.stats, check, timings, hol=hol, hcheck=hcheck,
-                          tp=tp, tcheck=tcheck, programs=programs, files=files)
+                          tp=tp, tcheck=tcheck, programs=programs, files=files, support=(sp, scheck))
     files["report"] = _write(out, "report", report)
     say("artefacts", 1.0, f"written to {out}")
     return PlanResult(intake, sk, layers, hol, report, files)
@@ -196,19 +209,64 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
 MAX_ORIENTATION_TRIES = 4
 #: share of the sequence's search budget an orientation candidate after the first gets
 LATER_EFFORT = 0.2
+#: the run with support (spec §2c) does not re-plan earlier layers (no look-ahead, no steering):
+#: it comes after the support-free runs failed, and tilting layers early for an overhang that
+#: support will hold anyway would tilt the planes the support has to stand on
+SUPPORT_EFFORT = 0.0
 
 
 def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, timings: dict):
     """Skeleton and sequence in the first orientation candidate that plans (spec §2 "Orientation").
 
     Candidates come from intake in their order (the planar ones first); each gets a skeleton and
-    a sequence; an infeasible sequence moves on to the next. The candidates tried, and why each
-    was kept or dropped, go into the intake report (``orientation_candidates``). When none
-    plans, the first candidate's refusal is raised, naming the others' outcomes."""
+    a support-free sequence; an infeasible sequence moves on to the next. When none plans and
+    ``support = minimal`` (spec §2c), the candidate tried whose vertical build overhangs least
+    (intake's screen) is planned once more with support allowed where no direction is
+    support-free. The candidates tried, and why each was kept or dropped, go into the intake
+    report (``orientation_candidates``). When nothing plans, the first candidate's refusal is
+    raised, naming the others' outcomes."""
     tried: list[dict] = []
     first_exc: PlanError | None = None
     n = len(intake.candidates) or 1
-    t_sk = t_seq = 0.0
+    clock = {"skeleton": 0.0, "sequence": 0.0}
+    skeletons: dict[int, tuple] = {}
+
+    def attempt(k: int, it: Intake, entry: dict, effort: float, support: bool):
+        label = f"orientation {k + 1}/{n} ({entry['mode']})" if n > 1 else ""
+        if support:
+            label = (label + " with support").strip()
+        t = time.perf_counter()
+        if k not in skeletons:
+            say("skeleton", 0.0, f"started {label}".strip())
+            skeletons[k] = (it, extract_skeleton(it.part, samples=params.skeleton_samples, seed=params.seed))
+        it, sk = skeletons[k]
+        clock["skeleton"] += time.perf_counter() - t
+        t = time.perf_counter()
+        say("sequence", 0.0, f"started {label}".strip())
+        try:
+            return it, sk, label, plan_sequence(it.part, sk, params, effort=effort, support=support,
+                                                progress=lambda f, m: say("sequence", f, f"{label}: {m}" if label else m))
+        finally:
+            clock["sequence"] += time.perf_counter() - t
+
+    def keep(k, entry, it, sk, label, seq):
+        tilt = max((math.degrees(math.acos(float(np.clip(L.normal[2], -1, 1)))) for L in seq.layers), default=0.0)
+        sup = seq.stats.get("supported_layers", 0)
+        entry.update(outcome="kept", layers=len(seq.layers), tilt_max_deg=round(tilt, 4),
+                     reason=("no orientation tried plans support-free; this one overhangs least under a vertical "
+                             f"build and plans with support under {sup} layers" if sup else
+                             "the first candidate that plans" + (" (planar layers, no tilt)" if tilt < 1e-6 else "")))
+        if sup:
+            entry["supported_layers"] = sup
+        it.report["orientation_candidates"] = tried
+        timings["skeleton"] = {"seconds": round(clock["skeleton"], 4), "peak_rss_mb": round(_peak_mb(), 1)}
+        say("skeleton", 1.0, f"single branch, length {sk.length:.1f} mm" if sk.guide == "curve" else
+            f"no single-branch skeleton ({sk.info['guide_reason']}): t is the volume fraction")
+        timings["sequence"] = {"seconds": round(clock["sequence"], 4), "peak_rss_mb": round(_peak_mb(), 1),
+                               "orientations_tried": sum(e["outcome"] in ("kept", "refused") for e in tried)}
+        say("sequence", 1.0, f"{len(seq.layers)} layers" + (f", {label}" if label else ""))
+        return it, sk, seq
+
     for k in range(n):
         entry = {"candidate": k, **_cand_summary(intake.candidates[k] if intake.candidates else None)}
         if len([e for e in tried if e["outcome"] != "does_not_fit"]) >= MAX_ORIENTATION_TRIES:
@@ -221,45 +279,41 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
             entry.update(outcome="does_not_fit", reason=exc.message)
             tried.append(entry)
             continue
-        label = f"orientation {k + 1}/{n} ({entry['mode']})" if n > 1 else ""
-        t = time.perf_counter()
-        say("skeleton", 0.0, f"started {label}".strip())
-        sk = extract_skeleton(it.part, samples=params.skeleton_samples, seed=params.seed)
-        t_sk += time.perf_counter() - t
-        t = time.perf_counter()
-        say("sequence", 0.0, f"started {label}".strip())
+        # the first candidate gets the whole search budget, the others a fifth each
+        effort = 1.0 if all(e["outcome"] == "does_not_fit" for e in tried) else LATER_EFFORT
         try:
-            # the first candidate gets the whole search budget, the others a fifth each
-            seq = plan_sequence(it.part, sk, params, effort=1.0 if not tried or all(
-                                    e["outcome"] == "does_not_fit" for e in tried) else LATER_EFFORT,
-                                progress=lambda f, m: say("sequence", f, f"{label}: {m}" if label else m))
+            it, sk, label, seq = attempt(k, it, entry, effort, support=False)
         except InfeasibleSequence as exc:
-            t_seq += time.perf_counter() - t
             entry.update(outcome="refused", code=exc.code, reason=exc.message, layer=exc.details.get("layer"))
             tried.append(entry)
             first_exc = first_exc or exc
             continue
-        t_seq += time.perf_counter() - t
-        tilt = max((math.degrees(math.acos(float(np.clip(L.normal[2], -1, 1)))) for L in seq.layers), default=0.0)
-        entry.update(outcome="kept", layers=len(seq.layers), tilt_max_deg=round(tilt, 4),
-                     reason="the first candidate that plans" + (" (planar layers, no tilt)" if tilt < 1e-6 else ""))
         tried.append(entry)
         for j in range(k + 1, n):
             tried.append({"candidate": j, **_cand_summary(intake.candidates[j]), "outcome": "not_tried",
                           "reason": "an earlier candidate planned"})
-        it.report["orientation_candidates"] = tried
-        timings["skeleton"] = {"seconds": round(t_sk, 4), "peak_rss_mb": round(_peak_mb(), 1)}
-        say("skeleton", 1.0, f"single branch, length {sk.length:.1f} mm" if sk.guide == "curve" else
-            f"no single-branch skeleton ({sk.info['guide_reason']}): t is the volume fraction")
-        timings["sequence"] = {"seconds": round(t_seq, 4), "peak_rss_mb": round(_peak_mb(), 1),
-                               "orientations_tried": sum(e["outcome"] in ("kept", "refused") for e in tried)}
-        say("sequence", 1.0, f"{len(seq.layers)} layers" + (f", {label}" if label else ""))
-        return it, sk, seq
+        return keep(k, entry, it, sk, label, seq)
     if first_exc is None:
         raise TooLarge("the part fits the build volume in no orientation tried",
                        candidates=tried) from None
-    others = "; ".join(f"orientation {e['candidate'] + 1} ({e['mode']}): {e['outcome']}"
-                       + (f" at layer {e['layer']}" if e.get("layer") is not None else "") for e in tried[1:])
+    if params.support == "minimal":
+        # spec §2c: support only where no direction is support-free, in the orientation that needs least
+        refused = [e for e in tried if e["outcome"] == "refused"]
+        best = min(refused, key=lambda e: (e.get("overhang_area_mm2", 0.0), e["candidate"]))
+        entry = {**{key: best[key] for key in ("candidate", "mode", "down_in_file", "overhang_area_mm2") if key in best},
+                 "support": True}
+        try:
+            it, sk, label, seq = attempt(best["candidate"], skeletons[best["candidate"]][0], entry, SUPPORT_EFFORT,
+                                         support=True)
+        except InfeasibleSequence as exc:
+            entry.update(outcome="refused", code=exc.code, reason=exc.message, layer=exc.details.get("layer"))
+            tried.append(entry)
+        else:
+            tried.append(entry)
+            return keep(best["candidate"], entry, it, sk, label, seq)
+    others = "; ".join(f"orientation {e['candidate'] + 1} ({e['mode']}){' with support' if e.get('support') else ''}: "
+                       f"{e['outcome']}" + (f" at layer {e['layer']}" if e.get("layer") is not None else "")
+                       for e in tried[1:])
     msg = first_exc.message + (f" [{len(tried)} orientations considered; {others}]" if len(tried) > 1 else "")
     err = InfeasibleSequence(msg, **first_exc.details, orientation_candidates=tried)
     raise err
@@ -308,8 +362,26 @@ def _normalise_t(sk: Skeleton, layers: list[Layer]) -> Skeleton:
     return Skeleton(points=pts, t=tt, length=sk.length * t_last, tck=sk.tck, info=info, guide=sk.guide)
 
 
+def _support_report(sp: SupportPlan, scheck: dict | None, tp, tcheck: dict, params: PlanParams) -> dict:
+    """report.json's ``support`` (spec §2c): volume and share of the filament, 0 when support-free."""
+    e_all = float(tp.e.sum())
+    e_sup = float(tp.e[tp.kind == int(Move.SUPPORT)].sum())
+    doc = {"mode": params.support, "used": sp.any, "volume_mm3": tcheck.get("support_deposited_volume", 0.0),
+           "envelope_mm3": float(sp.stats.get("volume_mm3", 0.0)),
+           "filament_mm": e_sup, "filament_share_pct": 100.0 * e_sup / e_all if e_all > 0 else 0.0,
+           "layers": sp.stats.get("layers", 0), "patches": sp.stats.get("patches", 0)}
+    if sp.any:
+        doc.update(density=params.support_density, interface_layers=INTERFACE_LAYERS,
+                   thickness_min=sp.stats.get("thickness_min"), thickness_max=sp.stats.get("thickness_max"),
+                   overhangs=sp.stats.get("overhangs", []), verification=scheck,
+                   note="support only under the overhang patches no orientation tried and no direction prints "
+                        "support-free; the rest of the part is support-free. volume_mm3: the support material "
+                        "deposited (Eq. 14 beads); envelope_mm3: the space it fills at support_density")
+    return doc
+
+
 def build_report(intake, sk, layers, params, seq_stats, check, timings, *, hol, hcheck, tp, tcheck,
-                 programs, files) -> dict:
+                 programs, files, support=None) -> dict:
     tilt = [math.degrees(math.acos(float(np.clip(L.normal[2], -1, 1)))) for L in layers]
     kmins = [L.k_min for L in layers]
     kmaxs = [L.k_max for L in layers]
@@ -357,6 +429,7 @@ def build_report(intake, sk, layers, params, seq_stats, check, timings, *, hol, 
         "time": {"estimated_print_s": print_time(tp), "note": "move lengths over feeds, no acceleration"},
         "toolpath": {"moves": len(tp), **{k: v for k, v in tp.meta.items() if isinstance(v, (int, float, str))}},
         "programs": programs,
+        "support": _support_report(*(support or (SupportPlan.none(len(layers)), None)), tp, tcheck, params),
         "verification": {"sequence": check, "hollow": {k: v for k, v in hcheck.items() if k != "per_layer"},
                          "toolpath": {k: v for k, v in tcheck.items() if k != "per_layer"}},
         "timings": timings,

@@ -43,7 +43,7 @@ from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
-from .constants import SCHEMA_LAYERS
+from .constants import SCHEMA_LAYERS, SCHEMAS_LAYERS
 from .frames import plane_frame
 
 __all__ = [
@@ -202,8 +202,8 @@ def _parse(doc: Any) -> list[_Layer]:
     if not isinstance(doc, Mapping):
         raise ValueError(f"a layers document must be a dict, got {type(doc).__name__}")  # noqa: TRY004 (schema error)
     schema = doc.get("schema")
-    if schema != SCHEMA_LAYERS:
-        raise ValueError(f"not a layers document: schema is {schema!r}, expected {SCHEMA_LAYERS!r}")
+    if schema not in SCHEMAS_LAYERS:
+        raise ValueError(f"not a layers document: schema is {schema!r}, expected one of {SCHEMAS_LAYERS!r}")
     raw = doc.get("layers")
     if not isinstance(raw, (list, tuple)):
         raise ValueError(f"malformed {SCHEMA_LAYERS} document: 'layers' must be a list, got {type(raw).__name__}")  # noqa: TRY004

@@ -21,8 +21,8 @@ from .frames import plane_frame
 from .hollow import HollowResult, gamma_r, hollow_volume, inradius, overlap_ok
 from .params import PlanParams
 from .sequence import Layer
-from .toolpath import bead_volume, filament_length
-from .toolpath_model import Move, Toolpath
+from .toolpath import filament_length
+from .toolpath_model import Move, Toolpath, deposits
 
 #: printed points may lie this far (mm) outside the material (polygon offset rounding)
 INSIDE_TOL = 0.05
@@ -76,7 +76,10 @@ def verify_hollow(layers: list[Layer], hol: HollowResult, params: PlanParams) ->
     return summary
 
 
-def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params: PlanParams) -> dict:
+def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params: PlanParams,
+                   support: list | None = None) -> dict:
+    """The toolpath's own check. ``support[i]``: layer i's support material (2-D, its plane frame),
+    inside which its ``SUPPORT`` moves must lie."""
     problems: list[str] = []
     if len(tp) == 0:
         widths = [2 * inradius(h.material) for h in hol.layers if not h.material.is_empty]
@@ -98,8 +101,11 @@ def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params:
             if h < c * (1 - 1e-9):
                 problems.append(f"move {r}: rotation {h:.3f} mm above a layer plane, below the clearance {c:g} mm")
     pr = np.flatnonzero(tp.kind == Move.PRINT)
+    dep = np.flatnonzero(deposits(tp.kind))
+    if np.any(tp.e[~deposits(tp.kind)] > 0):
+        problems.append("filament is fed on a move that neither prints nor prints support")
     # on the plane of their layer
-    dist = np.abs(np.einsum("ij,ij->i", tp.pos[pr] - O[tp.layer[pr]], N[tp.layer[pr]]))
+    dist = np.abs(np.einsum("ij,ij->i", tp.pos[dep] - O[tp.layer[dep]], N[tp.layer[dep]]))
     if len(dist) and dist.max() > 1e-6:
         problems.append(f"a printed point lies {dist.max():.2e} mm off its layer's plane")
     # inside the material, and E by Eq. 14
@@ -107,10 +113,21 @@ def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params:
     L_seg = tp.segment_lengths()
     k_prev = np.r_[0.0, tp.thickness[:-1]]
     w_prev = np.r_[0.0, tp.width[:-1]]
-    e_ref = filament_length(0.5 * (tp.width[pr] + w_prev[pr]), k_prev[pr], tp.thickness[pr], L_seg[pr],
+    e_ref = filament_length(0.5 * (tp.width[dep] + w_prev[dep]), k_prev[dep], tp.thickness[dep], L_seg[dep],
                             params.filament_diameter)
-    if len(pr) and np.max(np.abs(e_ref - tp.e[pr])) > 1e-9:
+    if len(dep) and np.max(np.abs(e_ref - tp.e[dep])) > 1e-9:
         problems.append("E does not follow Eq. 14")
+    sup_moves = np.flatnonzero(tp.kind == Move.SUPPORT)
+    if len(sup_moves) and support is None:
+        problems.append(f"{len(sup_moves)} support moves in a plan without support")
+    elif len(sup_moves):
+        for i in np.unique(tp.layer[sup_moves]):
+            sel = sup_moves[tp.layer[sup_moves] == i]
+            u, v = plane_frame(layers[i].normal)
+            d = tp.pos[sel] - layers[i].origin
+            inside = shapely.contains_xy(support[i].buffer(INSIDE_TOL), d @ u, d @ v)
+            if not inside.all():
+                problems.append(f"layer {i}: {int((~inside).sum())} support moves end outside the layer's support")
     worst_out = 0.0
     per_layer = []
     for i, (L, h) in enumerate(zip(layers, hol.layers)):
@@ -145,10 +162,12 @@ def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params:
         problems.append(f"a printed point lies {worst_out:.3f} mm outside its layer's material")
     printed = float(sum(L.volume for L in layers)) - sum(
         hollow_volume(L, prev[i][0], prev[i][1], h.hollow) for i, (L, h) in enumerate(zip(layers, hol.layers)))
-    deposited = bead_volume(tp)
+    r_m = 0.5 * params.filament_diameter
+    deposited = float(tp.e[pr].sum() * 4.0 * r_m * r_m)
     rel = (deposited - printed) / printed if printed > 0 else math.inf
     summary = {"ok": not problems, "problems": problems, "deposited_volume": deposited, "printed_volume": printed,
-               "deposited_rel_error": rel, "per_layer": per_layer}
+               "deposited_rel_error": rel, "per_layer": per_layer,
+               "support_deposited_volume": float(tp.e[sup_moves].sum() * 4.0 * r_m * r_m)}
     if abs(rel) > VOLUME_TOL:
         summary["warnings"] = [f"deposited bead volume {deposited:.1f} mm³ differs from the printed material "
                                f"{printed:.1f} mm³ by {100 * rel:.1f} %"]

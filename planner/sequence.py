@@ -121,9 +121,16 @@ SEARCH_BUDGET = 50_000
 
 
 def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
-                  progress: ProgressFn | None = None, effort: float = 1.0) -> SequenceResult:
+                  progress: ProgressFn | None = None, effort: float = 1.0,
+                  support: bool = False) -> SequenceResult:
     """The layer sequence (spec §2). ``effort`` scales SEARCH_BUDGET (the later orientation
-    candidates get less: a refusal should not take minutes)."""
+    candidates get less: a refusal should not take minutes).
+
+    ``support`` (spec §2c, ``support = minimal`` once no orientation plans support-free): a layer
+    for which the search finds no support-free plane is not refused; it is laid parallel to the
+    plane below (the thickest layer the band allows there), and the facets it deposits beyond the
+    overhang limit are left to support material (:mod:`planner.support`). Such layers carry
+    ``extras["supported_facets"]``; every other layer is searched as without support."""
     p = params
     budget = max(1, int(SEARCH_BUDGET * effort))
     checks = [0]
@@ -151,6 +158,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     # the overhanging facets tolerated as tessellation noise so far (spec §2 rule 2)
     ledger = OverhangLedger(part, p.feature_size)
     tolerant = [False]
+    over_ok = [False]              # support mode's fallback plane: overhanging facets go to support
+    supported_layers = 0
     t_start = time.perf_counter()
     lp_solves = 0
     # look-ahead (spec §2): when a layer finds it cannot tilt fast enough to the direction d its
@@ -327,7 +336,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                 rem, v_top = grid.highest(part, q, n)
                 if tol.top < rem < kmin + tol.top + 2 * eps_k:
                     bad_top = v_top
-            ok = not (bad_hi.any() or bad_lo.any() or bad_f.any() or above0.any() or bad_reach or bad_top is not None)
+            ok = not (bad_hi.any() or bad_lo.any() or above0.any() or bad_top is not None
+                      or (not over_ok[0] and (bad_f.any() or bad_reach)))
             return ok, dict(segP=segP, sP=sP, k=k, dots=dots, pts=pts, bad_hi=bad_hi, bad_lo=bad_lo,
                             bad_f=idx[bad_f], noise=noise, above0=above0, s_fac=s_fac, bad_reach=bad_reach,
                             bad_top=bad_top)
@@ -414,12 +424,13 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                     del ahead[j]
                 target, need = _needed_direction(bp.face_normals[in_way], alpha_eff, [], n0)
             allow = err.details.get("tilt_allowed_deg", 0.0)
-            if checks[0] >= budget:
+            if checks[0] >= budget and not support:
                 raise InfeasibleSequence(err.message + f" (the search spent its budget of {budget} plane checks on "
                                          f"re-plans and steering before this layer)",
                                          **err.details, search_budget_spent=True, plane_checks=checks[0])
+            spent = checks[0] >= budget
             # a bend that turns faster than the band allows can be anticipated; a ledge cannot
-            if (target is not None and i > 0 and backtracks < MAX_BACKTRACKS and need > 1e-6
+            if (not spent and target is not None and i > 0 and backtracks < MAX_BACKTRACKS and need > 1e-6
                     and need <= BACKTRACK_MAX_RATIO * allow):
                 backtracks += 1
                 fails[i] = fails.get(i, 0) + 1
@@ -442,7 +453,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             # already steered one, which would make the search wander)
             cand = _steer_candidates(steer_base.setdefault(i, n0.copy()))
             k_try = hint_tries.get(i, 0)
-            if (i > 0 and k_try < len(cand) and backtracks < MAX_BACKTRACKS + len(cand)
+            if (not spent and i > 0 and k_try < len(cand) and backtracks < MAX_BACKTRACKS + len(cand)
                     and steer_attempts < MAX_STEER_ATTEMPTS):
                 hint_tries[i] = k_try + 1
                 steer_attempts += 1
@@ -458,7 +469,20 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                              f"layer {i}: blocked by a thin feature; trying a steered direction "
                              f"({k_try + 1}/{len(cand)}) from layer {i - back}")
                 continue
-            raise err
+            if not support:
+                raise err
+            # spec §2c: no support-free plane here; lay the layer parallel to the one below and
+            # leave what it deposits beyond the overhang limit to support material
+            over_ok[0] = tolerant[0] = True
+            accepted = _parallel_plane(plane_of, exact, kmin, kmax, eps_k, oh, h_top if top_v is not None else None)
+            over_ok[0] = False
+            if accepted is None:
+                raise err
+            for j in [j for j in ahead if j >= i]:
+                del ahead[j]
+            for j in [j for j in hint if j >= i]:
+                del hint[j]
+            supported_layers += 1
         q, n, d, iters = accepted
         if step < tan_step:
             w = n / float(n @ n0)
@@ -489,6 +513,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                       volume=float(V - V0), polygons=polys, cone_ok=bool(len(dots) == 0 or dots.min() >= -sin_alpha),
                       overhang_worst_deg=worst, iterations=iters, extras={"V_below": V})
         layers.append(layer)
+        if len(d["bad_f"]):
+            layer.extras["supported_facets"] = int(len(d["bad_f"]))
         if len(d["noise"]):
             ledger.commit(fid_b[d["noise"]], n, i)
             layer.extras["noise_facets"] = int(len(d["noise"]))
@@ -501,10 +527,28 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             break
     # normalise t so the last layer sits at t = 1 when the tip extension was used
     stats = {"layers": len(layers), "lp_solves": lp_solves, "backtracks": backtracks, "steer_attempts": steer_attempts,
-             "plane_checks": checks[0],
+             "plane_checks": checks[0], "supported_layers": supported_layers,
              "seconds": time.perf_counter() - t_start,
              "t_last": layers[-1].t if layers else 0.0}
     return SequenceResult(layers=layers, stats=stats)
+
+
+def _parallel_plane(plane_of, exact, kmin: float, kmax: float, eps_k: float, oh: float, h_top: float | None):
+    """The support mode's fallback (spec §2c): a plane parallel to the one below, as thick as the
+    band allows (thinner where the top is near, so a last layer of at least k_min is left),
+    checked exactly with overhanging facets allowed. None when even that fails."""
+    ks = [kmax - eps_k]
+    if h_top is not None:
+        ks.append(h_top - 1.5 * kmin - eps_k)
+    ks += [0.5 * (kmin + kmax), kmin + 2 * eps_k]
+    for k in ks:
+        if not kmin + eps_k <= k <= kmax - eps_k:
+            continue
+        q, n = plane_of(np.array([k - oh, 0.0, 0.0]))
+        ok, d = exact(q, n)
+        if ok:
+            return q, n, d, 1
+    return None
 
 
 def _band(part: Part, grid: FaceGrid, p0: np.ndarray, n0: np.ndarray, upper: float, slope: float,

@@ -309,14 +309,15 @@ def layer_loops(materials: list[BaseGeometry], w1: float, progress=None) -> list
 
 
 def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: PlanParams,
-                      progress=None) -> Toolpath:
+                      progress=None, support: list[list[np.ndarray]] | None = None) -> Toolpath:
     """The whole plan's moves from each layer's loops (see the module docstring).
 
     ``loops[i]`` are the loops of layer ``layers[i]`` (2-D in its plane frame, mm, as
     :func:`offset_loops` gives them; ``w1`` = ``params.nozzle_diameter``). The loops are ordered
     nearest-first from where the previous layer ended and lifted to the plate frame; this part is
     sequential and cheap. ``progress(fraction, message)`` is called every 20 layers and after the
-    last one.
+    last one. ``support[i]``, if given, are layer i's support lines (2-D open paths in its plane
+    frame, :func:`planner.support.support_paths`), printed after its loops as ``SUPPORT`` moves.
     """
     if len(loops) != len(layers):
         raise ValueError(f"{len(loops)} layers of loops for {len(layers)} layers")
@@ -329,18 +330,33 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
     here3: np.ndarray | None = None
     last_i = -1
     stats = {"loops": 0, "gap_loops": 0, "hops": 0, "layers_without_material": 0}
+    if support is not None:
+        stats["support_lines"] = 0
+    # support lines one row apart stay on the plane: they lie over the support region
+    jump_support = 1.2 * w1 / params.support_density
     for i, (L, ll) in enumerate(zip(layers, loops)):
         n, o = L.normal, L.origin
         u, v = plane_frame(n)
         lift = lambda xy: o + xy[:, :1] * u + xy[:, 1:2] * v
         stats["loops"] += len(ll.loops)
         stats["gap_loops"] += ll.gap_loops
-        if not ll.loops:
+        sup = support[i] if support is not None else []
+        if not ll.loops and not sup:
             stats["layers_without_material"] += 1
             prev_o, prev_n = o, n
             continue
         start_xy = np.zeros(2) if here3 is None else np.array([(here3 - o) @ u, (here3 - o) @ v])
-        ordered, order, flipped, shifts = order_loops(ll.loops, start_xy)
+        if ll.loops:
+            ordered, order, flipped, shifts = order_loops(ll.loops, start_xy)
+        else:
+            stats["layers_without_material"] += 1
+            ordered, order, flipped, shifts = [], [], [], []
+        widths = [ll.widths[k] for k in order]
+        kinds = [Move.PRINT] * len(ordered)
+        if sup:
+            stats["support_lines"] += len(sup)
+            ordered, widths, kinds = ordered + list(sup), widths + [w1] * len(sup), kinds + [Move.SUPPORT] * len(sup)
+            flipped, shifts = flipped + [False] * len(sup), shifts + [0] * len(sup)
         first = lift(ordered[0][:1])[0]
         # change of layer: up to clearance above both planes, rotate there, approach
         if here3 is None:
@@ -356,7 +372,7 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
         for j, ring in enumerate(ordered):
             pts = lift(ring)
             k = local_thickness(pts, prev_o, prev_n, n)
-            w = np.asarray(ll.widths[order[j]], float)
+            w = np.asarray(widths[j], float)
             if w.ndim == 0:
                 w = np.full(len(pts), float(w))
             elif flipped[j]:
@@ -368,7 +384,8 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
                 b.add(first, n, i, Move.APPROACH, k[0], vt, 0.0, w[0])
             else:
                 jump = float(np.linalg.norm(pts[0] - here))
-                if jump <= SEAM_JUMP * w1:
+                if jump <= SEAM_JUMP * w1 or (kinds[j] == Move.SUPPORT and kinds[j - 1] == Move.SUPPORT
+                                              and jump <= jump_support):
                     b.add(pts[0], n, i, Move.TRAVEL, k[0], vt, 0.0, w[0])
                 else:
                     stats["hops"] += 1
@@ -377,7 +394,7 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
                     b.add(pts[0], n, i, Move.APPROACH, k[0], vt, 0.0, w[0])
             seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
             e = filament_length(0.5 * (w[:-1] + w[1:]), k[:-1], k[1:], seg, params.filament_diameter)
-            b.add(pts[1:], n, i, Move.PRINT, k[1:], vp, e, w[1:])
+            b.add(pts[1:], n, i, kinds[j], k[1:], vp, e, w[1:])
             here = pts[-1]
         here3, last_i = here, i
         prev_o, prev_n = o, n
@@ -392,7 +409,8 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
 
 
 def plan_toolpath(layers: list[Layer], materials: list[BaseGeometry], params: PlanParams,
-                  progress=None, loops: list[LayerLoops] | None = None) -> Toolpath:
+                  progress=None, loops: list[LayerLoops] | None = None,
+                  support: list[list[np.ndarray]] | None = None) -> Toolpath:
     """The whole plan's moves (see the module docstring): :func:`layer_loops` of ``materials``
     (or the precomputed ``loops``, one :class:`LayerLoops` per layer, e.g. from workers), then
     :func:`assemble_toolpath`.
@@ -404,7 +422,7 @@ def plan_toolpath(layers: list[Layer], materials: list[BaseGeometry], params: Pl
     if loops is None:
         loops = layer_loops(materials, params.nozzle_diameter, progress=_scaled(progress, 0.0, LOOPS_SHARE))
         progress = _scaled(progress, LOOPS_SHARE, 1.0)
-    return assemble_toolpath(layers, loops, params, progress=progress)
+    return assemble_toolpath(layers, loops, params, progress=progress, support=support)
 
 
 def print_time(tp: Toolpath) -> float:

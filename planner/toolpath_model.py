@@ -8,7 +8,7 @@ tip up into the nozzle, away from the printed part).
 Invariants (checked by :meth:`Toolpath.validate`):
 - the axis changes only on ``ROTATE`` moves, and a ``ROTATE`` move starts and ends at least
   ``clearance`` above the planes of the layers it leaves and enters;
-- ``e`` (filament length, mm, Eq. 14) is positive only on ``PRINT`` moves;
+- ``e`` (filament length, mm, Eq. 14) is positive only on ``PRINT`` and ``SUPPORT`` moves;
 - ``thickness`` (local build thickness k at the move's end, mm) is set on ``PRINT`` moves
   and the moves that link loops on the layer's plane;
 - ``feed`` is the tool-tip speed relative to the part, mm/s.
@@ -18,7 +18,9 @@ Move kinds:
 - ``TRAVEL``   move without extrusion (seam jumps on the plane, hops, moves at clearance);
 - ``RETRACT``  lift along +n (end of a layer, or before a long jump);
 - ``ROTATE``   change of build direction, only at clearance (may also translate);
-- ``APPROACH`` lower along −n onto the layer's plane.
+- ``APPROACH`` lower along −n onto the layer's plane;
+- ``SUPPORT``  deposit support material along a straight segment on the layer's plane (spec §2c):
+  extruded like ``PRINT`` but not part of the part (``DEPOSITS`` holds both kinds).
 """
 from __future__ import annotations
 
@@ -34,6 +36,16 @@ class Move(IntEnum):
     RETRACT = 2
     ROTATE = 3
     APPROACH = 4
+    SUPPORT = 5
+
+
+#: the move kinds that extrude: the part's beads and the support's
+DEPOSITS = (int(Move.PRINT), int(Move.SUPPORT))
+
+
+def deposits(kind) -> np.ndarray:
+    """Mask of the moves (an array of kinds) that extrude: ``PRINT`` and ``SUPPORT``."""
+    return np.isin(np.asarray(kind), DEPOSITS)
 
 
 ARRAYS = ("pos", "axis", "layer", "kind", "thickness", "feed", "e", "width")

@@ -34,7 +34,7 @@ from .frames import plane_frame
 from .machine_config import MachineConfig, NozzleModel, Ur5Calibration
 from .part import Part
 from .sequence import Layer
-from .toolpath_model import Move, Toolpath
+from .toolpath_model import DEPOSITS, Move, Toolpath, deposits
 
 SCHEMA_UR5 = "hollowprint.ur5_program/1"
 JSON_MAX_WAYPOINTS = 100_000
@@ -115,7 +115,7 @@ def collision_check(tp: Toolpath, layers: list[Layer], part: Part, nozzle: Nozzl
     """
     tanb = math.tan(math.radians(nozzle.cone_half_angle))
     Hc, R, Hz = nozzle.cone_height, nozzle.cylinder_radius, nozzle.cylinder_height
-    pr = np.flatnonzero(tp.kind == Move.PRINT)
+    pr = np.flatnonzero(deposits(tp.kind))
     res = {"ok": True, "first": None, "samples": 0, "model": nozzle.model_dump()}
     if len(pr) == 0:
         return res
@@ -188,7 +188,7 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
         raise PreflightFailed("the toolpath is empty: nothing to program")
     tcp, flange = waypoint_poses(tp, cal)
     cell = Cell.from_calibration(cal)
-    printed = Printed.from_tcp(tcp, tp.kind, tp.layer, int(Move.PRINT)) if cal.mount == "nozzle_on_robot" else None
+    printed = Printed.from_tcp(tcp, tp.kind, tp.layer, DEPOSITS) if cal.mount == "nozzle_on_robot" else None
     path = plan_joint_path(flange, cal.q_start, cal, cell, tp.layer, printed,
                            describe=lambda i: f"waypoint {i} (layer {int(tp.layer[i])}, "
                                               f"{Move(int(tp.kind[i])).name.lower()} move)")

@@ -29,7 +29,13 @@ from .tolerance import overhang_patches
 TOL = 1e-4
 
 
-def verify_layers(part: Part, layers: list[Layer], params: PlanParams) -> dict:
+def verify_layers(part: Part, layers: list[Layer], params: PlanParams, support: bool = False) -> dict:
+    """The check of the module docstring; raises :class:`VerificationFailed` on any violation.
+
+    With ``support`` (spec §2c: the sequence left overhangs to support material) the real
+    overhang patches are not violations here: they are returned under the key ``"_overhang"``
+    as ``(patches, over_n, over_layer)`` for :mod:`planner.support`, which must hold every one
+    of them (:func:`planner.support.verify_support`), and described under ``"overhangs"``."""
     kmin, kmax = params.k_min, params.k_max
     sin_a = math.sin(math.radians(params.overhang_angle))
     real = ~part.virtual & ~plate_faces(part, params.plate_contact)
@@ -72,7 +78,8 @@ def verify_layers(part: Part, layers: list[Layer], params: PlanParams) -> dict:
     over = np.flatnonzero(over_layer >= 0)
     patches = overhang_patches(part, over, over_n[over], over_layer[over], params.feature_size)
     noise = [pt for pt in patches if pt.narrow]
-    for pt in [pt for pt in patches if not pt.narrow][:5]:
+    real = [pt for pt in patches if not pt.narrow]
+    for pt in ([] if support else real[:5]):
         dsc = pt.describe(part)
         worst = float((fn[pt.faces] * over_n[pt.faces]).sum(axis=1).min())
         problems.append(f"layers {dsc['layers'][0]}–{dsc['layers'][1]}: an overhang patch of {dsc['faces']} facets "
@@ -93,6 +100,10 @@ def verify_layers(part: Part, layers: list[Layer], params: PlanParams) -> dict:
                "overhang_noise": {"patches": len(noise), "facets": int(sum(len(pt.faces) for pt in noise)),
                                   "feature_mm": params.feature_size, "plate_contact_mm": params.plate_contact},
                "ok": not problems}
+    if support:
+        summary["overhangs"] = {"patches": len(real), "facets": int(sum(len(pt.faces) for pt in real)),
+                                "area_mm2": float(sum(part.face_areas[pt.faces].sum() for pt in real))}
+        summary["_overhang"] = (real, over_n, over_layer)
     if problems:
         raise VerificationFailed("the plan failed its own check: " + "; ".join(problems[:5]), problems=problems)
     return summary

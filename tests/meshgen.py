@@ -152,3 +152,15 @@ def ledge_column(step: float = 0.02, slivers: bool = True, radius: float = 8.0) 
             v[k, :2] *= (rr + 0.02) / rr
         m.vertices = v
     return m
+
+
+def spool(flange_r: float = 8.0, core_r: float = 3.5, flange_h: float = 2.0, core_h: float = 6.0,
+          segments: int = 40) -> trimesh.Trimesh:
+    """A spool: two flanges (r 8, 2 mm) joined by a core (r 3.5, 6 mm). Standing on a flange, the
+    upper flange's underside is a flat ceiling; lying on its side, the core spans a gap under it:
+    no orientation and no build direction prints it without support (spec §2c)."""
+    import manifold3d as mf
+    lower = mf.Manifold.cylinder(flange_h, flange_r, flange_r, segments)
+    core = mf.Manifold.cylinder(core_h + 0.2, core_r, core_r, segments).translate([0.0, 0.0, flange_h - 0.1])
+    upper = mf.Manifold.cylinder(flange_h, flange_r, flange_r, segments).translate([0.0, 0.0, flange_h + core_h])
+    return _manifold_to_trimesh(lower + core + upper)

@@ -59,7 +59,7 @@ def test_a_3mm_ledge_is_still_an_overhang(tmp_path):
     ledge_column(3.0, slivers=False).export(p)
     # in the file's orientation (auto would stand it on its wide end, where it prints)
     with pytest.raises(errors.InfeasibleSequence) as e:
-        plan_file(p, tmp_path / "o", PlanParams(rotation=[0, 0, 0]))
+        plan_file(p, tmp_path / "o", PlanParams(rotation=[0, 0, 0], support="none"))
     d = e.value.details
     assert 9.0 < d["facet_centroid"][2] < 11.0
     assert "patch" in d and d["patch"]["extents"][0] > 2.0
@@ -68,7 +68,7 @@ def test_a_3mm_ledge_is_still_an_overhang(tmp_path):
     q = tmp_path / "tiny.stl"
     ledge_column(0.02, slivers=False).export(q)
     with pytest.raises(errors.InfeasibleSequence):
-        plan_file(q, tmp_path / "o2", PlanParams(rotation=[0, 0, 0], overhang_feature=0.0))
+        plan_file(q, tmp_path / "o2", PlanParams(rotation=[0, 0, 0], overhang_feature=0.0, support="none"))
 
 
 def test_orientation_auto_finds_the_base_that_plans(tmp_path):
@@ -76,7 +76,7 @@ def test_orientation_auto_finds_the_base_that_plans(tmp_path):
     p = tmp_path / "fin.stl"
     mesh.export(p)
     with pytest.raises(errors.InfeasibleSequence):
-        plan_file(p, tmp_path / "flat", PlanParams(orientation="flat"))
+        plan_file(p, tmp_path / "flat", PlanParams(orientation="flat", support="none"))
     res, summary = _plan(tmp_path, mesh, "auto")
     cands = res.report["orientation"]["candidates"]
     kept = [c for c in cands if c["outcome"] == "kept"]
@@ -111,6 +111,6 @@ def test_the_search_for_a_sequence_is_bounded(tmp_path, monkeypatch):
     p = tmp_path / "wide.stl"
     mesh.export(p)
     with pytest.raises(errors.InfeasibleSequence) as exc:
-        plan_file(p, tmp_path / "out", PlanParams(orientation="flat"))
+        plan_file(p, tmp_path / "out", PlanParams(orientation="flat", support="none"))
     assert exc.value.details["search_budget_spent"] is True and exc.value.details["plane_checks"] >= 60
     assert "spent its budget of 60 plane checks" in exc.value.message

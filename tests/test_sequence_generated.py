@@ -62,7 +62,7 @@ def test_column_leaning_from_its_base_is_rejected_with_reason(tmp_path):
     p = tmp_path / "lean.stl"
     leaning_from_base(height=8.0, tilt_deg=60).export(p)
     with pytest.raises(errors.InfeasibleSequence) as e:
-        plan_file(p, tmp_path / "o", PlanParams())
+        plan_file(p, tmp_path / "o", PlanParams(support="none"))
     assert e.value.details["layer"] <= 1
     assert "tilt" in e.value.message and "per layer" in e.value.message
 

@@ -594,7 +594,9 @@ async function loadViewer(box, art, signal) {
       h("option", { value: "kind" }, "colour: move kind"));
     mode.addEventListener("change", () => v.setColorMode(mode.value));
     const hasArm = v.armInfo().available;
-    const vis = { mesh: true, paths: true, contours: true, hollow: true, travel: false, ...(hasArm ? { arm: false } : {}) };
+    const hasSupport = v.stats().supportSegments > 0;
+    const vis = { mesh: true, paths: true, contours: true, hollow: true, travel: false,
+                  ...(hasSupport ? { support: true } : {}), ...(hasArm ? { arm: false } : {}) };
     const armLabel = h("output", { id: "arm-label" });
     const armStep = h("input", { type: "range", id: "robot-step", min: "0", max: "0", step: "1", value: "0",
                                  "aria-label": "Robot at waypoint of the layer", hidden: true });

@@ -4,7 +4,7 @@
 //   const data = await fetchViewerData(url, { headers, onProgress: (loaded, total) => {} });
 //   const v = createViewer(container, { background: 0xf4f5f7 });
 //   v.setData(data); v.setLayer(k); v.setColorMode("direction" | "thickness" | "kind");
-//   v.setVisible({ mesh, paths, contours, hollow, travel, arm }); v.highlightLayer(k);
+//   v.setVisible({ mesh, paths, contours, hollow, travel, support, arm }); v.highlightLayer(k);
 //   v.setArmStep(i); v.armInfo(); v.resetCamera(); v.resize(); v.dispose(); v.stats();
 //
 // The robot (files with arm_* arrays): with `arm` visible the UR5's link capsules are drawn at a
@@ -34,11 +34,13 @@ const ARM_COLOR = 0xf59e0b;
 const TOOL_COLOR = 0x64748b;
 const OBSTACLE_COLOR = 0xdc2626;
 const TABLE_COLOR = 0xcbd5e1;
-export const KIND_NAMES = ["print", "travel", "retract", "rotate", "approach"];
+export const KIND_NAMES = ["print", "travel", "retract", "rotate", "approach", "support"];
 export const COLOR_MODES = ["direction", "thickness", "kind"];
 
 // sRGB colours (written to the framebuffer as they are).
-const KIND_COLORS = [0x2563eb, 0x94a3b8, 0xdc2626, 0x9333ea, 0x16a34a];
+const KIND_COLORS = [0x2563eb, 0x94a3b8, 0xdc2626, 0x9333ea, 0x16a34a, 0xf59e0b];
+/** Move kind of support material (spec §2c): drawn in its own group, in its own colour. */
+const SUPPORT_KIND = 5;
 const UNKNOWN_KIND_COLOR = 0x111827;
 const NON_PRINT_COLOR = 0xa3acb9; // non-print moves in the direction/thickness modes
 const DIRECTION_RAMP = [0x2b59c3, 0x2fa4d8, 0x6cc35a, 0xf2c230, 0xd7301f]; // blue -> red over 0..max tilt
@@ -277,36 +279,25 @@ export async function fetchViewerData(url, { headers, onProgress, signal, creden
 // ---------------------------------------------------------------------------------------------
 // Geometry helpers
 
-/** Index pairs (i-1, i) of the path segments, counting-sorted by layer, split print / non-print. */
+/** Index pairs (i-1, i) of the path segments, counting-sorted by layer, split print / support /
+ *  the other (non-depositing) moves. */
 function buildPathIndex(layer, kind, L) {
   const P = layer.length;
-  const cp = new Uint32Array(L + 1);
-  const ct = new Uint32Array(L + 1);
+  const group = (k) => (k === 0 ? 0 : k === SUPPORT_KIND ? 2 : 1);
+  const counts = [0, 1, 2].map(() => new Uint32Array(L + 1));
+  for (let i = 1; i < P; i++) counts[group(kind[i])][layer[i] + 1]++;
+  for (const c of counts) for (let k = 0; k < L; k++) c[k + 1] += c[k];
+  const index = counts.map((c) => new Uint32Array(c[L] * 2));
+  const fill = counts.map((c) => c.slice(0, Math.max(L, 1)));
   for (let i = 1; i < P; i++) {
-    if (kind[i] === 0) cp[layer[i] + 1]++;
-    else ct[layer[i] + 1]++;
+    const g = group(kind[i]);
+    const s = fill[g][layer[i]]++ * 2;
+    index[g][s] = i - 1;
+    index[g][s + 1] = i;
   }
-  for (let k = 0; k < L; k++) {
-    cp[k + 1] += cp[k];
-    ct[k + 1] += ct[k];
-  }
-  const ip = new Uint32Array(cp[L] * 2);
-  const it = new Uint32Array(ct[L] * 2);
-  const fp = cp.slice(0, Math.max(L, 1));
-  const ft = ct.slice(0, Math.max(L, 1));
-  for (let i = 1; i < P; i++) {
-    const l = layer[i];
-    if (kind[i] === 0) {
-      const s = fp[l]++ * 2;
-      ip[s] = i - 1;
-      ip[s + 1] = i;
-    } else {
-      const s = ft[l]++ * 2;
-      it[s] = i - 1;
-      it[s + 1] = i;
-    }
-  }
-  return { print: { index: ip, ends: cp }, travel: { index: it, ends: ct }, coarse: coarsePrintIndex(ip, cp, L) };
+  const [cp, ct, cs] = counts;
+  return { print: { index: index[0], ends: cp }, travel: { index: index[1], ends: ct },
+           support: { index: index[2], ends: cs }, coarse: coarsePrintIndex(index[0], cp, L) };
 }
 
 /** A coarse copy of the print segments for frames during interaction on slow renderers: each
@@ -425,6 +416,8 @@ function pathColors(data, mode, info) {
   const P = kind.length;
   const out = new Uint8Array(P * 3);
   const nonPrint = [(NON_PRINT_COLOR >> 16) & 255, (NON_PRINT_COLOR >> 8) & 255, NON_PRINT_COLOR & 255];
+  const sc = KIND_COLORS[SUPPORT_KIND];
+  const supportRgb = [(sc >> 16) & 255, (sc >> 8) & 255, sc & 255];
   if (mode === "kind") {
     const lut = new Uint8Array(256 * 3);
     for (let k = 0; k < 256; k++) {
@@ -452,6 +445,8 @@ function pathColors(data, mode, info) {
         out[o] = lut[j];
         out[o + 1] = lut[j + 1];
         out[o + 2] = lut[j + 2];
+      } else if (kind[i] === SUPPORT_KIND) {
+        out.set(supportRgb, o);
       } else {
         out[o] = nonPrint[0];
         out[o + 1] = nonPrint[1];
@@ -471,6 +466,8 @@ function pathColors(data, mode, info) {
         out[o] = ramp[j];
         out[o + 1] = ramp[j + 1];
         out[o + 2] = ramp[j + 2];
+      } else if (kind[i] === SUPPORT_KIND) {
+        out.set(supportRgb, o);
       } else {
         out[o] = nonPrint[0];
         out[o + 1] = nonPrint[1];
@@ -559,7 +556,7 @@ export function createViewer(container, options = {}) {
     highlight: null,
     colorMode: "direction",
     coarse: false,
-    visible: { mesh: true, paths: true, contours: true, hollow: true, travel: false, arm: false },
+    visible: { mesh: true, paths: true, contours: true, hollow: true, travel: false, support: true, arm: false },
     armStep: 0,
   };
   let data = null;
@@ -702,6 +699,7 @@ export function createViewer(container, options = {}) {
     const paths = buildPathIndex(arrays.path_layer, arrays.path_kind, L);
     plan.print = lineGroup(pathPos, color, paths.print, materials.path, materials.pathHighlight, 1);
     plan.travel = lineGroup(pathPos, color, paths.travel, materials.path, materials.pathHighlight, 1);
+    plan.support = lineGroup(pathPos, color, paths.support, materials.path, materials.pathHighlight, 1);
     plan.printCoarse = paths.coarse ? lineGroup(pathPos, color, paths.coarse, materials.path, materials.pathHighlight, 1) : null;
     if (plan.printCoarse) plan.printCoarse.stride = paths.coarse.stride;
     const contourPos = new THREE.BufferAttribute(arrays.contour_position, 3);
@@ -867,6 +865,7 @@ export function createViewer(container, options = {}) {
     set(plan.print, vis.paths && !coarse);
     if (plan.printCoarse) set(plan.printCoarse, vis.paths && coarse);
     set(plan.travel, vis.paths && vis.travel);
+    set(plan.support, vis.paths && vis.support);
     set(plan.region, vis.contours);
     set(plan.hollow, vis.hollow);
     if (plan.mesh) plan.mesh.visible = vis.mesh;
@@ -917,7 +916,7 @@ export function createViewer(container, options = {}) {
     state.colorMode = mode;
     if (!plan) return;
     const attr = colorAttribute(mode);
-    for (const grp of [plan.print, plan.travel, plan.printCoarse].filter(Boolean)) {
+    for (const grp of [plan.print, plan.travel, plan.support, plan.printCoarse].filter(Boolean)) {
       grp.base.geometry.setAttribute("color", attr);
       grp.overlay.geometry.setAttribute("color", attr);
     }
@@ -1040,7 +1039,7 @@ export function createViewer(container, options = {}) {
     // counts at full detail (what the layer range covers), whether or not a coarse frame is up
     const drawn = (grp, on = grp.base.visible) => (on ? grp.base.geometry.drawRange.count / 2 : 0);
     const printOn = plan && (plan.print.base.visible || (plan.printCoarse && plan.printCoarse.base.visible));
-    const paths = plan ? drawn(plan.print, printOn) + drawn(plan.travel) : 0;
+    const paths = plan ? drawn(plan.print, printOn) + drawn(plan.travel) + drawn(plan.support) : 0;
     const contours = plan ? drawn(plan.region) + drawn(plan.hollow) : 0;
     return {
       points: data ? data.counts.path_points : 0,
@@ -1053,6 +1052,7 @@ export function createViewer(container, options = {}) {
       fullFrameMs,
       coarse: !!(plan && state.coarse && plan.printCoarse),
       coarseStride: plan && plan.printCoarse ? plan.printCoarse.stride : 1,
+      supportSegments: plan ? plan.support.ends[plan.support.ends.length - 1] : 0,
       frames,
     };
   }
