@@ -29,7 +29,7 @@ from .previews import render_previews
 from .self_check import check_toolpath, verify_hollow
 from .sequence import Layer, plan_sequence
 from .skeleton import Skeleton, extract_skeleton
-from .support import INTERFACE_LAYERS, SupportPlan, plan_support, support_paths, verify_support
+from .support import INTERFACE_LAYERS, SupportPlan, first_layer_patches, plan_support, support_paths, verify_support
 from .toolpath import LOOPS_SHARE, LayerLoops, filament_mass, plan_toolpath, print_time
 from .toolpath_io import write_toolpath
 from .toolpath_model import Move
@@ -208,7 +208,7 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
 #: orientation = auto tries at most this many candidates (each a skeleton and a sequence)
 MAX_ORIENTATION_TRIES = 4
 #: share of the sequence's search budget an orientation candidate after the first gets
-LATER_EFFORT = 0.2
+LATER_EFFORT = 0.05
 #: the run with support (spec §2c) does not re-plan earlier layers (no look-ahead, no steering):
 #: it comes after the support-free runs failed, and tilting layers early for an overhang that
 #: support will hold anyway would tilt the planes the support has to stand on
@@ -231,7 +231,7 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
     clock = {"skeleton": 0.0, "sequence": 0.0}
     skeletons: dict[int, tuple] = {}
 
-    def attempt(k: int, it: Intake, entry: dict, effort: float, support: bool):
+    def attempt(k: int, it: Intake, entry: dict, effort: float, support: bool, thin_first: bool = False):
         label = f"orientation {k + 1}/{n} ({entry['mode']})" if n > 1 else ""
         if support:
             label = (label + " with support").strip()
@@ -245,6 +245,7 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
         say("sequence", 0.0, f"started {label}".strip())
         try:
             return it, sk, label, plan_sequence(it.part, sk, params, effort=effort, support=support,
+                                                thin_first=thin_first,
                                                 progress=lambda f, m: say("sequence", f, f"{label}: {m}" if label else m))
         finally:
             clock["sequence"] += time.perf_counter() - t
@@ -279,7 +280,7 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
             entry.update(outcome="does_not_fit", reason=exc.message)
             tried.append(entry)
             continue
-        # the first candidate gets the whole search budget, the others a fifth each
+        # the first candidate gets the whole search budget, the others a twentieth each
         effort = 1.0 if all(e["outcome"] == "does_not_fit" for e in tried) else LATER_EFFORT
         try:
             it, sk, label, seq = attempt(k, it, entry, effort, support=False)
@@ -305,6 +306,11 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
         try:
             it, sk, label, seq = attempt(best["candidate"], skeletons[best["candidate"]][0], entry, SUPPORT_EFFORT,
                                          support=True)
+            if _round_bottom(it.part, seq.layers, params):
+                # the first layer deposits overhangs support cannot stand under: lay it k_min thin
+                entry["thin_first_layer"] = True
+                it, sk, label, seq = attempt(best["candidate"], it, entry, SUPPORT_EFFORT, support=True,
+                                             thin_first=True)
         except InfeasibleSequence as exc:
             entry.update(outcome="refused", code=exc.code, reason=exc.message, layer=exc.details.get("layer"))
             tried.append(entry)
@@ -317,6 +323,16 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
     msg = first_exc.message + (f" [{len(tried)} orientations considered; {others}]" if len(tried) > 1 else "")
     err = InfeasibleSequence(msg, **first_exc.details, orientation_candidates=tried)
     raise err
+
+
+def _round_bottom(part, layers: list[Layer], params: PlanParams) -> bool:
+    """True when the first layer deposits too much of an overhang patch for support to hold it."""
+    try:
+        check = verify_layers(part, layers, params, support=True)
+    except PlanError:
+        return False
+    patches, _, over_layer = check["_overhang"]
+    return bool(first_layer_patches(patches, over_layer))
 
 
 def _cand_summary(c: dict | None) -> dict:

@@ -122,7 +122,7 @@ SEARCH_BUDGET = 50_000
 
 def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                   progress: ProgressFn | None = None, effort: float = 1.0,
-                  support: bool = False) -> SequenceResult:
+                  support: bool = False, thin_first: bool = False) -> SequenceResult:
     """The layer sequence (spec §2). ``effort`` scales SEARCH_BUDGET (the later orientation
     candidates get less: a refusal should not take minutes).
 
@@ -130,7 +130,11 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     for which the search finds no support-free plane is not refused; it is laid parallel to the
     plane below (the thickest layer the band allows there), and the facets it deposits beyond the
     overhang limit are left to support material (:mod:`planner.support`). Such layers carry
-    ``extras["supported_facets"]``; every other layer is searched as without support."""
+    ``extras["supported_facets"]``; every other layer is searched as without support.
+
+    ``thin_first`` (with ``support``): the first layer is laid k_min thick, parallel to the plate,
+    so that the overhanging facets of a round bottom fall into the second layer, which support on
+    the plate can hold (nothing can stand under the first layer)."""
     p = params
     budget = max(1, int(SEARCH_BUDGET * effort))
     checks = [0]
@@ -343,11 +347,15 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                             bad_top=bad_top)
 
         accepted = None
+        if thin_first and support and i == 0:
+            over_ok[0] = tolerant[0] = True
+            accepted = _parallel_plane(plane_of, exact, kmin, kmax, eps_k, oh, None, ks=[kmin + 2 * eps_k])
+            over_ok[0] = False
         flagged: list[np.ndarray] = []
         noise_b = np.zeros(0, np.int64)           # local ids of cone facets set aside as noise
         tolerant[0] = False
         cone_ms = cone_normals
-        for attempt in range(2):
+        for attempt in range(0 if accepted is not None else 2):
             if attempt == 1:
                 # nothing passed the strict check (every overhanging facet a violation): try again
                 # with the feature-size tolerance, if some facet in the way is tessellation noise
@@ -533,14 +541,16 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     return SequenceResult(layers=layers, stats=stats)
 
 
-def _parallel_plane(plane_of, exact, kmin: float, kmax: float, eps_k: float, oh: float, h_top: float | None):
+def _parallel_plane(plane_of, exact, kmin: float, kmax: float, eps_k: float, oh: float, h_top: float | None,
+                    ks: list[float] | None = None):
     """The support mode's fallback (spec §2c): a plane parallel to the one below, as thick as the
-    band allows (thinner where the top is near, so a last layer of at least k_min is left),
-    checked exactly with overhanging facets allowed. None when even that fails."""
-    ks = [kmax - eps_k]
-    if h_top is not None:
-        ks.append(h_top - 1.5 * kmin - eps_k)
-    ks += [0.5 * (kmin + kmax), kmin + 2 * eps_k]
+    band allows (thinner where the top is near, so a last layer of at least k_min is left), or of
+    the thicknesses ``ks``, checked exactly with overhanging facets allowed. None when even that fails."""
+    if ks is None:
+        ks = [kmax - eps_k]
+        if h_top is not None:
+            ks.append(h_top - 1.5 * kmin - eps_k)
+        ks += [0.5 * (kmin + kmax), kmin + 2 * eps_k]
     for k in ks:
         if not kmin + eps_k <= k <= kmax - eps_k:
             continue

@@ -125,6 +125,12 @@ def _footprints(part: Part, layers: list[Layer], faces: np.ndarray, over_n: np.n
     return out
 
 
+def first_layer_patches(patches: list[Patch], over_layer: np.ndarray) -> list[Patch]:
+    """The patches too much of which the first layer deposits for support to hold them (nothing
+    stands under the first layer but the plate it lies on)."""
+    return [pt for pt in patches if (over_layer[pt.faces] == 0).mean() > 1.0 - HELD_SHARE]
+
+
 def plan_support(part: Part, layers: list[Layer], patches: list[Patch], over_n: np.ndarray,
                  over_layer: np.ndarray, params: PlanParams) -> SupportPlan:
     """The support of every real overhang patch (see the module docstring). Raises
@@ -135,7 +141,7 @@ def plan_support(part: Part, layers: list[Layer], patches: list[Patch], over_n: 
     if not patches:
         return SupportPlan.none(m)
     faces = np.concatenate([pt.faces for pt in patches])
-    first = [pt for pt in patches if (over_layer[pt.faces] == 0).mean() > 1.0 - HELD_SHARE]
+    first = first_layer_patches(patches, over_layer)
     if first:
         d = first[0].describe(part)
         raise SupportImpossible(
@@ -177,7 +183,7 @@ def plan_support(part: Part, layers: list[Layer], patches: list[Patch], over_n: 
                 f"(around {tuple(where)}): the layer planes tilt apart there, and support cannot be printed "
                 f"where they do", layer=j, reason="planes_cross", k_min=float(k.min()), k_max=float(k.max()))
         if j > 0:
-            carried = affine_transform(s, projection_affine((o, n), (po, pn), n))
+            carried = polygonal(affine_transform(s, projection_affine((o, n), (po, pn), n)))
     interface = _interface(layers, regions, sup)
     volume = 0.0
     for j, s in enumerate(sup):
@@ -213,7 +219,7 @@ def _interface(layers: list[Layer], regions: list[BaseGeometry], sup: list[BaseG
             if j + d >= len(layers):
                 break
             Lh = layers[j + d]
-            under.append(affine_transform(regions[j + d], projection_affine(_plane(Lh), (o, n), Lh.normal)))
+            under.append(shapely.make_valid(affine_transform(regions[j + d], projection_affine(_plane(Lh), (o, n), Lh.normal))))
         hit = polygonal(s.intersection(shapely.union_all(under))) if under else Polygon()
         out.append(hit)
     return out
@@ -233,7 +239,7 @@ def verify_support(part: Part, layers: list[Layer], sp: SupportPlan, patches: li
             continue                                     # the first layer's support stands on the plate
         o, n = _plane(layers[j])
         po, pn = _plane(layers[j - 1])
-        g = affine_transform(s, projection_affine((o, n), (po, pn), n))
+        g = shapely.make_valid(affine_transform(s, projection_affine((o, n), (po, pn), n)))
         base = regions[j - 1] if sp.polygons[j - 1].is_empty else regions[j - 1].union(sp.polygons[j - 1])
         k_lo = max(layers[j].k_min, 0.0)
         loose = g.difference(base.buffer(k_lo * tan_a + 0.5 * R0)).area
@@ -279,7 +285,8 @@ def hatch(geom: BaseGeometry, spacing: float, angle_deg: float, inset: float) ->
     a = math.radians(angle_deg)
     c, s = math.cos(a), math.sin(a)
     # rotate by -angle so the lines are horizontal
-    gr = affine_transform(g, [c, s, -s, c, 0.0, 0.0])
+    # (a rotation can make nearly touching pieces overlap by a rounding: repair, or GEOS answers garbage)
+    gr = shapely.make_valid(affine_transform(g, [c, s, -s, c, 0.0, 0.0]))
     x0, y0, x1, y1 = gr.bounds
     ys = np.arange(y0 + 0.5 * spacing, y1, spacing)
     if not len(ys):

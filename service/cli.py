@@ -46,8 +46,11 @@ def cmd_plan(args) -> int:
                          "rerun with HOLLOWPRINT_DEBUG=1 for the traceback\n")
         return 3
     seq, vol = res.report["sequence"], res.report["volumes"]
+    sup = res.report.get("support", {})
     print(f"planned {len(res.layers)} layers (max tilt {seq['tilt_max_deg']:.2f}°) for {args.mesh}; "
-          f"{res.report['hollowing']['mode']} hollowing saves {100 * vol['material_saved']:.1f} % of the material")
+          f"{res.report['hollowing']['mode']} hollowing saves {100 * vol['material_saved']:.1f} % of the material"
+          + (f"; support under {sup['patches']} overhang patches no direction prints support-free, "
+             f"{sup['filament_share_pct']:.1f} % of the filament" if sup.get("used") else "; support-free"))
     print(f"artefacts in {Path(args.out).resolve()}:")
     for name, path in res.files.items():
         print(f"  {name:17s} {path.resolve()}")
@@ -81,6 +84,10 @@ def cmd_inspect(args) -> int:
               f"saved {100 * v['material_saved']:.1f} %  (floor {h['floor_layers']}, roof {h['roof_layers']} layers)")
         print(f"  filament  {m['filament_length_mm'] / 1000:.2f} m, {m['filament_mass_g']:.1f} g; "
               f"beads {v['deposited_beads']:.1f} mm³ ({100 * v['deposited_rel_error']:+.2f} % of printed)")
+        sup = report.get("support", {})
+        print(f"  support   {'none: support-free' if not sup.get('used') else ''}"
+              + (f"{sup['volume_mm3']:.1f} mm³ on {sup['layers']} layers under {sup['patches']} overhang patches, "
+                 f"{sup['filament_share_pct']:.1f} % of the filament" if sup.get("used") else ""))
         print(f"  time      estimated print {report['time']['estimated_print_s'] / 3600:.2f} h, "
               f"{report['toolpath']['moves']} moves")
         for name, info in report.get("programs", {}).items():
@@ -264,7 +271,14 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    return args.func(args)
+    try:
+        return args.func(args)
+    except BrokenPipeError:
+        # the reader went away (``hollowprint inspect DIR | head``): stop quietly, as Unix tools do;
+        # point stdout at /dev/null so the interpreter's final flush does not raise again
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 141
 
 
 if __name__ == "__main__":

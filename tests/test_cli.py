@@ -50,3 +50,20 @@ def test_inspect_missing_folder(tmp_path):
 def test_unknown_parameter_names_the_field(tmp_path):
     r = _run("plan", "x.stl", "--out", str(tmp_path), "--param", "nozle_diameter=0.4")
     assert r.returncode == 2 and "nozle_diameter" in r.stderr
+
+
+def test_inspect_into_a_closed_pipe_stops_quietly(tmp_path):
+    """``hollowprint inspect DIR | head -1``: no BrokenPipeError traceback (issue 17 item 9)."""
+    import subprocess
+    import sys as _sys
+    d = tmp_path / "plan"
+    d.mkdir()
+    (d / "report.json").write_text(json.dumps({"ok": False, "error": {"code": "x", "message": "y"},
+                                               "timings": {f"stage{i}": {"seconds": 1.0} for i in range(5000)}}))
+    p = subprocess.Popen([_sys.executable, "-m", "service.cli", "inspect", str(d)], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, cwd=Path(__file__).resolve().parents[1])
+    p.stdout.readline()
+    p.stdout.close()                         # the reader goes away after one line
+    err = p.stderr.read().decode()
+    p.wait(timeout=60)
+    assert "Traceback" not in err and "BrokenPipeError" not in err, err

@@ -103,7 +103,7 @@ def test_a_wide_bend_that_needs_early_tilt_plans(tmp_path):
 def test_the_search_for_a_sequence_is_bounded(tmp_path, monkeypatch):
     """Re-plans and steering spend a budget of exact plane checks (a count, so the outcome does
     not depend on the machine); spent, the blocked layer is refused as it stands, saying so. The
-    later orientation candidates get a fifth of it each, so a refusal takes minutes at most."""
+    later orientation candidates get a twentieth of it each, so a refusal takes minutes at most."""
     from planner import pipeline, sequence
     assert pipeline.LATER_EFFORT < 1.0
     monkeypatch.setattr(sequence, "SEARCH_BUDGET", 60)

@@ -134,3 +134,21 @@ def test_a_support_free_plan_reports_no_support(tmp_path):
     assert res.report["support"]["volume_mm3"] == 0.0
     assert json.loads((tmp_path / "o" / "layers.json").read_text())["schema"] == "hollowprint.layers/1"
     assert not (tmp_path / "o" / "segment_0.stl").exists()
+
+
+def test_hatch_lines_stay_inside_pieces_a_rotation_makes_touch():
+    """Two support pieces a rounding apart (from the corpus' three-legged node): rotated for the
+    hatch, they overlapped, GEOS read the invalid shape inside out, and a line ran outside the
+    support. Every hatch line must end inside the support, at every angle the layers use."""
+    from pathlib import Path
+
+    import shapely
+
+    from planner.support import hatch
+    g = shapely.from_wkb((Path(__file__).parent / "data" / "support_near_touching.wkb").read_bytes())
+    for angle in (45.0, 135.0):
+        for spacing in (0.4, 2.0):
+            lines = hatch(g, spacing, angle, 0.2)
+            assert lines
+            ends = np.vstack(lines)
+            assert shapely.distance(shapely.points(ends), g).max() < 1e-6

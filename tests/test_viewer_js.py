@@ -49,7 +49,8 @@ def blob() -> bytes:
 
 @pytest.fixture(scope="module")
 def server(blob):
-    files = {"plan.bin": blob, "arm.bin": viewer_bin(layers=LAYERS, arm=True)}
+    files = {"plan.bin": blob, "arm.bin": viewer_bin(layers=LAYERS, arm=True),
+             "support.bin": viewer_bin(layers=LAYERS, support_layers=10)}
     with tempfile.TemporaryDirectory() as tmp, serve_static(STATIC, Path(tmp), files) as base:
         yield base
 
@@ -245,6 +246,28 @@ def test_the_robot_is_shown_at_a_waypoint_of_each_layer(browser, server):
     assert not js(page, "() => window.hp.viewer.armInfo()")["visible"]
     assert errors == []
     page.close()
+
+
+def test_support_is_drawn_apart_and_can_be_hidden(browser, server, viewer_page):
+    """Support moves (kind 5, spec §2c) are their own group: counted, coloured and switchable."""
+    assert stats(viewer_page)["supportSegments"] == 0
+    page = browser.new_page(viewport={"width": 900, "height": 650}, device_scale_factor=1)
+    try:
+        page.goto(f"{server}/ui/static/viewer-demo.html?src=/data/support.bin")
+        assert page.evaluate("window.viewerReady")["ok"]
+        s = stats(page)
+        assert s["supportSegments"] == 10 * 48
+        shown = pixels(page)
+        js(page, "() => window.hp.viewer.setVisible({ support: false })")
+        hidden = stats(page)
+        assert hidden["pathSegmentsDrawn"] == s["pathSegmentsDrawn"] - 10 * 48
+        assert changed(shown, pixels(page)) > 0.001
+        js(page, "() => window.hp.viewer.setVisible({ support: true })")
+        js(page, "() => window.hp.viewer.setColorMode('kind')")
+        names = [e["name"] for e in js(page, "() => window.hp.viewer.legend().entries")]
+        assert "support" in names
+    finally:
+        page.close()
 
 
 def test_keyboard(viewer_page):

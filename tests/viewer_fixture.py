@@ -26,7 +26,7 @@ import numpy as np
 
 MAGIC = b"HPVIEW01"
 SCHEMA = "hollowprint.viewer/1"
-PRINT, TRAVEL, RETRACT, ROTATE, APPROACH = range(5)
+PRINT, TRAVEL, RETRACT, ROTATE, APPROACH, SUPPORT = range(6)
 #: headless Debian chromium with WebGL 2 on SwiftShader (no GPU here); --no-sandbox as root
 CHROMIUM_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"]
 BIG = {"layers": 400, "loops": 20, "points_per_loop": 124}  # 400 * (2 + 20 * 125) = 1,000,800 points
@@ -38,8 +38,10 @@ def _ring(o: np.ndarray, u: np.ndarray, v: np.ndarray, radius: float, angles: np
 
 def synthetic_plan(layers: int = 50, loops: int = 10, points_per_loop: int = 48, *, outer: float = 15.0, hollow: float = 6.0,
                    height: float = 0.6, max_tilt: float = 35.0, flat_fraction: float = 0.3, contour_points: int = 64,
-                   mesh_segments: int = 64, center: tuple[float, float] = (110.0, 90.0)) -> dict:
-    """Geometry of the tilted hollow cylinder in plate coordinates (mm, z up), unquantized."""
+                   mesh_segments: int = 64, center: tuple[float, float] = (110.0, 90.0), support_layers: int = 0) -> dict:
+    """Geometry of the tilted hollow cylinder in plate coordinates (mm, z up), unquantized; with
+    ``support_layers`` the first that many layers also print a ring of support (move kind 5)
+    2 mm outside the part."""
     cx, cy = center
     u = np.array([1.0, 0.0, 0.0])
     n_flat = max(1, int(round(layers * flat_fraction)))
@@ -70,6 +72,10 @@ def synthetic_plan(layers: int = 50, loops: int = 10, points_per_loop: int = 48,
             ring = _ring(o, u, v, r, loop_angles + 0.3 * j)
             pts.extend(ring)
             kinds.extend([APPROACH if j == 0 else TRAVEL] + [PRINT] * points_per_loop)
+        if k < support_layers:
+            ring = _ring(o, u, v, outer + 2.0, loop_angles)
+            pts.extend(ring)
+            kinds.extend([TRAVEL] + [SUPPORT] * points_per_loop)
         pts.append(pts[-1] + 0.5 * n)
         kinds.append(RETRACT)
         pts = np.asarray(pts)
