@@ -16,8 +16,9 @@ from typing import Any
 from sqlalchemy import and_, or_, select, update
 from sqlalchemy.orm import Session
 
-from .errors import Conflict, NotFound
-from .models import FINAL_PLANNING, Artefact, Job, JobEvent, JobState, utcnow
+from .access import job_visible
+from .errors import Conflict, Forbidden, NotFound, Unprocessable
+from .models import FINAL_PLANNING, Artefact, Job, JobEvent, JobState, Machine, Role, utcnow
 
 # share of the overall progress per planner stage (sums to 1)
 STAGE_WEIGHTS = {"intake": 0.02, "skeleton": 0.08, "sequence": 0.35, "verify": 0.05, "hollow": 0.15,
@@ -96,18 +97,21 @@ def find_idempotent(s: Session, owner: str, key: str) -> Job | None:
     return s.scalar(select(Job).where(Job.owner == owner, Job.idempotency_key == key))
 
 
+def machines_of_key(s: Session, principal) -> list[tuple[str, str | None]]:
+    """(id, pool) of the machines registered under a machine key (none for other roles)."""
+    if principal.role != Role.machine:
+        return []
+    return [(mid, pool) for mid, pool in s.execute(select(Machine.id, Machine.pool).where(
+        Machine.key_id == principal.key_id))]
+
+
 def get_visible(s: Session, job_id: str, principal) -> Job:
     """The job if the caller may see it: its owner, operators and admins, and the machines it
     was released to (or is printing on). Anyone else gets the same 404 as for no job."""
     job = s.get(Job, job_id) if len(job_id) <= 32 else None
-    if job is not None and not (principal.sees_all_jobs or job.owner == principal.key_id):
-        ok = False
-        if principal.role.value == "machine":
-            from .machines import visible_to_machine
-            from .models import Machine
-            ok = any(visible_to_machine(job, m) for m in s.scalars(select(Machine).where(
-                Machine.key_id == principal.key_id)))
-        job = job if ok else None
+    if job is not None and not job_visible(principal, job.owner, job.released_to, job.machine_id,
+                                           machines_of_key(s, principal)):
+        job = None
     if job is None:
         raise NotFound(f"no job {job_id[:40]!r}", code="job_not_found")
     return job
@@ -133,13 +137,22 @@ def list_jobs(s: Session, principal, *, state: list[str] | None, owner: str | No
     return list(s.scalars(q))
 
 
-def request_cancel(s: Session, job: Job, actor: str) -> Job:
+#: from release on a job concerns a robot (the part may be on its plate, or printing): cancelling
+#: it, like pausing or resuming, is an operator's action, never the submitter's
+ROBOT_STATES = frozenset({JobState.released, JobState.printing, JobState.interrupted, JobState.aborted})
+
+
+def request_cancel(s: Session, job: Job, actor: str, operator: bool = False) -> Job:
+    """Cancel ``job`` for ``actor``. ``operator``: the caller holds operator rights (operator or
+    admin); without them only a job that has not been released can be cancelled (403)."""
     st = JobState(job.state)
+    if st in ROBOT_STATES and not operator:
+        raise Forbidden(f"job {job.id} is {st.value}: from its release on, only an operator may cancel it "
+                        "(the part may be on a robot)", code="operator_required", state=st.value)
     if st in (JobState.released, JobState.interrupted, JobState.aborted):
         transition(s, job, JobState.cancelled, actor, f"cancelled while {st.value}")
         return job
     if st == JobState.printing:
-        from .machines import command
         return command(s, job, "cancel", actor)
     if st == JobState.queued:
         transition(s, job, JobState.cancelled, actor, "cancelled before it ran", cancel_requested=True)
@@ -150,6 +163,21 @@ def request_cancel(s: Session, job: Job, actor: str) -> Job:
     else:
         raise Conflict(f"job {job.id} is {st.value}: it can no longer be cancelled",
                        state=st.value)
+    return job
+
+
+#: an operator's commands to a printing job, delivered to its agent with the next lease renewal
+COMMANDS = ("pause", "resume", "cancel")
+
+
+def command(s: Session, job: Job, cmd: str, actor: str) -> Job:
+    """An operator's pause / resume / cancel for a printing job (delivered with the next renewal)."""
+    if cmd not in COMMANDS:
+        raise Unprocessable(f"unknown command {cmd!r}", code="command_invalid")
+    if job.state != JobState.printing.value:
+        raise Conflict(f"job {job.id} is {job.state}: only a printing job takes {cmd}", state=job.state)
+    job.print_command = cmd
+    note_request(s, job, actor, f"{cmd} requested")
     return job
 
 

@@ -24,11 +24,10 @@ from sqlalchemy import select, update
 from sqlalchemy.orm import Session
 
 from .errors import Conflict, Forbidden, NotFound, Unprocessable
-from .jobs import note_request, transition
-from .models import Job, JobState, Machine, utcnow
+from .jobs import COMMANDS, command, note_request, transition  # noqa: F401 (command: the API's print commands)
+from .models import Job, JobEvent, JobState, Machine, utcnow
 
 PRINT_LEASE_S = 30.0
-COMMANDS = ("pause", "resume", "cancel")
 
 
 def register(s: Session, key_id: str, machine_id: str, pool: str | None, info: dict[str, Any]) -> Machine:
@@ -197,13 +196,20 @@ def finish(s: Session, job_id: str, token: str, machine_id: str, outcome: JobSta
     if outcome == JobState.aborted and job.print_command == "cancel":
         # the robot stopped for the operator's cancel: the job ends there (a fault that happened
         # to meet a pending cancel ends the same way: the operator did not want the rest)
-        outcome, what = JobState.cancelled, f"cancelled by the operator; the robot stopped ({reason})"
+        outcome, what = JobState.cancelled, f"cancelled by {_commander(s, job, 'cancel')}; the robot stopped ({reason})"
     transition(s, job, outcome, f"machine:{machine_id}", f"{what} (layers done {job.layers_done})",
                print_token=None, print_lease_until=None, print_command=None,
                resume_from=job.layers_done, print_detail={**(detail or {}), "reason": reason,
                                                           "layers_done": job.layers_done})
     _machine_after_end(s, machine_id, outcome)
     return job
+
+
+def _commander(s: Session, job: Job, cmd: str) -> str:
+    """Who asked for the pending print command (the key id of its request), for the history."""
+    ev = s.scalars(select(JobEvent).where(JobEvent.job_id == job.id, JobEvent.detail == f"{cmd} requested")
+                   .order_by(JobEvent.id.desc()).limit(1)).first()
+    return f"operator {ev.actor}" if ev is not None else "an operator"
 
 
 def _machine_after_end(s: Session, machine_id: str, outcome: JobState, only_if_on: str | None = None) -> None:
@@ -234,17 +240,6 @@ def plate_cleared(s: Session, m: Machine, actor: str) -> Machine:
             note_request(s, job, actor, f"plate of machine {m.id} confirmed clear")
     m.plate_job_id = None
     return m
-
-
-def command(s: Session, job: Job, cmd: str, actor: str) -> Job:
-    """An operator's pause / resume / cancel for a printing job (delivered with the next renewal)."""
-    if cmd not in COMMANDS:
-        raise Unprocessable(f"unknown command {cmd!r}", code="command_invalid")
-    if job.state != JobState.printing.value:
-        raise Conflict(f"job {job.id} is {job.state}: only a printing job takes {cmd}", state=job.state)
-    job.print_command = cmd
-    note_request(s, job, actor, f"{cmd} requested")
-    return job
 
 
 def resume(s: Session, job: Job, actor: str, from_layer: int | None, target: str | None) -> Job:
@@ -284,7 +279,4 @@ def lapse_leases(s: Session, now: datetime | None = None) -> list[str]:
     return out
 
 
-def visible_to_machine(job: Job, m: Machine) -> bool:
-    t = job.released_to or ""
-    return job.machine_id == m.id or t == f"machine:{m.id}" or (m.pool is not None and t == f"pool:{m.pool}")
 

@@ -137,6 +137,57 @@ def test_operator_cancel_reaches_the_agent(w, machines):
     assert c.post(f"/v1/jobs/{jid}/resume", json={}, headers=H(w, "op")).status_code == 409
 
 
+def test_a_submitter_cannot_stop_a_robot(w, machines):
+    """Issue 17 item 4: from release on, cancel (like pause and resume) is an operator's action;
+    the owning submitter gets 403 in every robot state, and the history names the real actor."""
+    c = w["c"]
+    jid = planned_job(w)
+    release(w, jid, machine="ur5-c")
+    r = c.post(f"/v1/jobs/{jid}/cancel", headers=H(w, "sub"))
+    assert r.status_code == 403 and r.json()["error"]["code"] == "operator_required"
+    tok = claim(w, "m3", "ur5-c").json()["token"]
+    body = {"machine_id": "ur5-c", "token": tok}
+    r = c.post(f"/v1/jobs/{jid}/cancel", headers=H(w, "sub"))                      # printing
+    assert r.status_code == 403 and r.json()["error"]["code"] == "operator_required"
+    assert c.post(f"/v1/jobs/{jid}/lease", json=body, headers=H(w, "m3")).json()["command"] is None
+    assert c.get(f"/v1/jobs/{jid}", headers=H(w, "sub")).json()["state"] == "printing"
+    r = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "interrupted", "reason": "e-stop",
+                                              "layers_done": 2}, headers=H(w, "m3"))
+    assert r.json()["state"] == "interrupted"
+    r = c.post(f"/v1/jobs/{jid}/cancel", headers=H(w, "sub"))                      # interrupted
+    assert r.status_code == 403 and r.json()["error"]["code"] == "operator_required"
+    # the operator may; the history names the operator's key, not "the operator"
+    c.post(f"/v1/jobs/{jid}/resume", json={}, headers=H(w, "op"))
+    tok = claim(w, "m3", "ur5-c").json()["token"]
+    body = {"machine_id": "ur5-c", "token": tok}
+    assert c.post(f"/v1/jobs/{jid}/cancel", headers=H(w, "op")).status_code == 202
+    op_id = w["k"]["op"].split("_")[1]
+    r = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "aborted", "reason": "stopped for cancel",
+                                              "layers_done": 3}, headers=H(w, "m3"))
+    assert r.json()["state"] == "cancelled"
+    tr = c.get(f"/v1/jobs/{jid}/transitions", headers=H(w, "op")).json()
+    assert f"cancelled by operator {op_id}" in tr[-1]["detail"]
+    assert any(t["actor"] == op_id and t["detail"] == "cancel requested" for t in tr)
+
+
+def test_status_follows_the_same_access_rule_as_the_job(w, machines):
+    """Issue 17 item 9: ``/status`` of a released job is not readable by any machine key, only by
+    those of the machines it was released to (the job itself is a 404 to the others)."""
+    c = w["c"]
+    jid = planned_job(w)
+    release(w, jid, machine="ur5-c")
+    for who, code in (("m1", 404), ("m2", 404), ("m3", 200), ("op", 200), ("sub", 200)):
+        assert c.get(f"/v1/jobs/{jid}/status", headers=H(w, who)).status_code == code, who
+        assert c.get(f"/v1/jobs/{jid}", headers=H(w, who)).status_code == code, who
+    pooled = planned_job(w)
+    release(w, pooled, pool="cell")
+    for who, code in (("m1", 200), ("m2", 200), ("m3", 404)):
+        assert c.get(f"/v1/jobs/{pooled}/status", headers=H(w, who)).status_code == code, who
+        assert c.get(f"/v1/jobs/{pooled}", headers=H(w, who)).status_code == code, who
+    c.post(f"/v1/jobs/{jid}/cancel", headers=H(w, "op"))
+    c.post(f"/v1/jobs/{pooled}/cancel", headers=H(w, "op"))
+
+
 def test_a_lapsed_lease_goes_to_the_operator_not_to_another_robot(w, machines):
     c = w["c"]
     jid = planned_job(w)

@@ -17,6 +17,7 @@ from planner.errors import PlanError
 from planner.machine_config import MachineConfig
 
 from .. import jobs as crud
+from ..access import job_visible
 from ..auth import require
 from ..db import fetch_one, session_scope
 from ..errors import NotFound, PayloadTooLarge, Unprocessable
@@ -173,7 +174,12 @@ def get_job(ctx: Ctx, caller: Caller, job_id: str) -> JobDetail:
 
 
 _STATUS_SQL = ("SELECT id, state, progress, stage, version, updated_at, cancel_requested, error_code, error_message, "
-               "owner, released_to FROM jobs WHERE id = {p}")
+               "owner, released_to, machine_id FROM jobs WHERE id = {p}")
+
+
+def _machines_of(db_url: str, caller) -> list[tuple[str, str | None]]:
+    with session_scope(db_url, write=False) as s:
+        return crud.machines_of_key(s, caller)
 
 
 def _status_row(db_url: str, job_id: str):
@@ -187,8 +193,9 @@ async def get_status(ctx: Ctx, caller: Caller, job_id: str) -> Response:
     loopback round trip on PostgreSQL): a thread hop would cost more than the query."""
     require(caller, Role.submitter, Role.operator, Role.machine)
     row = _status_row(ctx.db, job_id) if len(job_id) <= 32 else None
-    if row is None or not (caller.sees_all_jobs or row[9] == caller.key_id
-                           or (caller.role == Role.machine and row[10])):
+    # the one access rule (service/access.py); a machine key's machines are read only for machine keys
+    machines = await asyncio.to_thread(_machines_of, ctx.db, caller) if caller.role == Role.machine and row else ()
+    if row is None or not job_visible(caller, row[9], row[10], row[11], machines):
         raise NotFound(f"no job {job_id[:40]!r}", code="job_not_found")
     jid, state, progress, stage, version, updated, cancel, ecode, emsg = row[:9]
     if isinstance(updated, str):
@@ -262,7 +269,7 @@ def cancel_job(ctx: Ctx, caller: Caller, job_id: str) -> JobPublic:
     require(caller, Role.submitter, Role.operator)
     with session_scope(ctx.db) as s:
         job = crud.get_visible(s, job_id, caller)
-        crud.request_cancel(s, job, caller.key_id)
+        crud.request_cancel(s, job, caller.key_id, operator=caller.has(Role.operator))
         return JobPublic.of(job)
 
 
