@@ -278,7 +278,8 @@ class World:
         self.start_redis()
         say(f"redis-server on port {self.redis_port}")
         for role in ("submitter", "operator", "machine"):      # the first one migrates the database
-            self.keys[role] = create_key(self.env, role, f"chaos-{role}")
+            self.keys[role] = create_key(self.env, role, f"chaos-{role}",
+                                         **({"machine": MACHINE} if role == "machine" else {}))
         self.start_api()
         say(f"API on {self.url}")
         for i in range(2):

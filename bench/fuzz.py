@@ -1534,8 +1534,9 @@ def run_api(seconds: float, out: Path, roles: list[str], seed_: int, db: str) ->
         api, url = su.start_api(env, log)
         result["url"] = url
         try:
-            keys = {role: su.create_key(env, role, f"fuzz-{role}") for role in {*roles, "submitter", "operator",
-                                                                                  "machine"}}
+            keys = {role: su.create_key(env, role, f"fuzz-{role}",
+                                        **({"machine": "fuzz-m1", "pools": ["default"]} if role == "machine" else {}))
+                    for role in {*roles, "submitter", "operator", "machine"}}
             try:
                 seeded = _seed_api(su, env, url, keys, api_dir)
             except Exception as exc:             # fuzz without seeds rather than not at all

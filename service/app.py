@@ -8,7 +8,7 @@ from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
 
 from . import web
-from .api import artefacts, feed, jobs, machines, ops
+from .api import artefacts, feed, jobs, keys, machines, ops
 from .auth import KeyChecker
 from .db import migrate
 from .errors import install_handlers
@@ -54,6 +54,7 @@ def create_app(settings: Settings | None = None, celery_app=None) -> FastAPI:
     app.include_router(jobs.router, prefix="/v1")
     app.include_router(artefacts.router, prefix="/v1")
     app.include_router(machines.router, prefix="/v1")
+    app.include_router(keys.router, prefix="/v1")
     app.include_router(feed.router)
     app.include_router(ops.router)
     web.mount(app)                       # the web UI at /ui/ (no separate server)

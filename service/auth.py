@@ -48,8 +48,25 @@ def _hash(secret: str) -> str:
     return hashlib.sha256(secret.encode()).hexdigest()
 
 
-def create_key(db_url: str, name: str, role: str) -> tuple[str, ApiKey]:
-    """Create a key; returns the full key (shown once) and its record."""
+_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.\-]{0,63}$")
+
+
+def _check_assignment(role: Role, machine_id: str | None, pools: list[str] | None) -> None:
+    if machine_id is None and not pools:
+        return
+    if role != Role.machine:
+        raise Unprocessable("only a machine key is assigned a machine id and pools", code="assignment_invalid")
+    for v in [machine_id, *(pools or [])]:
+        if v is None or not _ID.match(v):
+            raise Unprocessable(f"machine ids and pools are 1-64 letters, digits, '_', '-' or '.', not {v!r}",
+                                code="assignment_invalid")
+
+
+def create_key(db_url: str, name: str, role: str, machine_id: str | None = None,
+               pools: list[str] | None = None) -> tuple[str, ApiKey]:
+    """Create a key; returns the full key (shown once) and its record. A machine key may be
+    assigned its machine id and pools at once (or later, :func:`assign_key`): it can register
+    only that machine, in those pools."""
     try:
         r = Role(role)
     except ValueError:
@@ -57,12 +74,32 @@ def create_key(db_url: str, name: str, role: str) -> tuple[str, ApiKey]:
                             code="role_invalid") from None
     if not name or len(name) > 100:
         raise Unprocessable("a key needs a name of 1 to 100 characters", code="name_invalid")
+    _check_assignment(r, machine_id, pools)
     kid = secrets.token_hex(6)
     secret = secrets.token_urlsafe(32)
-    rec = ApiKey(id=kid, name=name, role=r.value, secret_hash=_hash(secret), created_at=utcnow())
+    rec = ApiKey(id=kid, name=name, role=r.value, secret_hash=_hash(secret), created_at=utcnow(),
+                 machine_id=machine_id, pools=sorted(set(pools)) if pools else None)
     with session_scope(db_url) as s:
         s.add(rec)
     return f"hp_{kid}_{secret}", rec
+
+
+def assign(s, key_id: str, machine_id: str, pools: list[str] | None) -> ApiKey:
+    """Assign machine key ``key_id`` its machine id and pools (in session ``s``): an operator's or
+    an admin's act; the key can then register only that machine, in those pools."""
+    rec = s.get(ApiKey, key_id) if len(key_id) <= 16 else None
+    if rec is None:
+        raise NotFound(f"no key {key_id[:20]!r}", code="key_not_found")
+    _check_assignment(Role(rec.role), machine_id, pools)
+    if machine_id is None:
+        raise Unprocessable("an assignment names the machine id", code="assignment_invalid")
+    rec.machine_id, rec.pools = machine_id, sorted(set(pools)) if pools else None
+    return rec
+
+
+def assign_key(db_url: str, key_id: str, machine_id: str, pools: list[str] | None) -> ApiKey:
+    with session_scope(db_url) as s:
+        return assign(s, key_id, machine_id, pools)
 
 
 def revoke_key(db_url: str, key_id: str) -> ApiKey:

@@ -144,23 +144,35 @@ def cmd_worker(args) -> int:
 
 
 def cmd_keys(args) -> int:
-    from .auth import create_key, list_keys, revoke_key
+    from .auth import assign_key, create_key, list_keys, revoke_key
     from .db import migrate
     from .errors import ServiceError
     settings = _settings()
     migrate(settings.database_url)
     try:
         if args.action == "create":
-            key, rec = create_key(settings.database_url, args.name, args.role)
+            key, rec = create_key(settings.database_url, args.name, args.role, machine_id=args.machine,
+                                  pools=args.pool)
             print(key)
-            sys.stderr.write(f"created key {rec.id} ({rec.role}, {rec.name!r}); the key above is shown only once\n")
+            bound = f", machine {rec.machine_id}" + (f" in {', '.join(rec.pools)}" if rec.pools else "") \
+                if rec.machine_id else ""
+            sys.stderr.write(f"created key {rec.id} ({rec.role}, {rec.name!r}{bound}); the key above is shown only once\n")
+            if rec.role == "machine" and not rec.machine_id:
+                sys.stderr.write("note: this machine key registers no machine until it is assigned one "
+                                 f"(hollowprint keys assign {rec.id} --machine ID [--pool POOL])\n")
+        elif args.action == "assign":
+            rec = assign_key(settings.database_url, args.key_id, args.machine, args.pool)
+            print(f"assigned {rec.id} ({rec.name!r}) machine {rec.machine_id}"
+                  + (f" in pools {', '.join(rec.pools)}" if rec.pools else " (no pool)"))
         elif args.action == "revoke":
             rec = revoke_key(settings.database_url, args.key_id)
             print(f"revoked {rec.id} ({rec.role}, {rec.name!r}) at {rec.revoked_at.isoformat()}")
         else:
             for rec in list_keys(settings.database_url):
                 state = f"revoked {rec.revoked_at:%Y-%m-%d %H:%M}" if rec.revoked_at else "active"
-                print(f"{rec.id}  {rec.role:9s}  {state:24s}  {rec.created_at:%Y-%m-%d %H:%M}  {rec.name}")
+                bound = f"  [machine {rec.machine_id}{' in ' + ','.join(rec.pools) if rec.pools else ''}]" \
+                    if rec.machine_id else ""
+                print(f"{rec.id}  {rec.role:9s}  {state:24s}  {rec.created_at:%Y-%m-%d %H:%M}  {rec.name}{bound}")
     except ServiceError as exc:
         sys.stderr.write(f"hollowprint keys: error [{exc.code}]: {exc.message}\n")
         return 2
@@ -262,6 +274,12 @@ def build_parser() -> argparse.ArgumentParser:
     kc = ks.add_parser("create", help="create a key and print it (shown once)")
     kc.add_argument("--role", required=True, choices=["submitter", "operator", "machine", "admin"])
     kc.add_argument("--name", required=True, help="who or what uses the key")
+    kc.add_argument("--machine", help="machine keys: the one machine id the key may register")
+    kc.add_argument("--pool", action="append", help="machine keys: a pool it may register in (repeatable)")
+    ka = ks.add_parser("assign", help="assign a machine key its machine id and pools (it registers only those)")
+    ka.add_argument("key_id")
+    ka.add_argument("--machine", required=True)
+    ka.add_argument("--pool", action="append")
     ks.add_parser("list", help="list keys (ids, roles, state; never secrets)")
     kr = ks.add_parser("revoke", help="revoke a key by id")
     kr.add_argument("key_id")

@@ -25,12 +25,30 @@ from sqlalchemy.orm import Session
 
 from .errors import Conflict, Forbidden, NotFound, Unprocessable
 from .jobs import COMMANDS, command, note_request, transition  # noqa: F401 (command: the API's print commands)
-from .models import Job, JobEvent, JobState, Machine, utcnow
+from .models import ApiKey, Job, JobEvent, JobState, Machine, utcnow
 
 PRINT_LEASE_S = 30.0
 
 
-def register(s: Session, key_id: str, machine_id: str, pool: str | None, info: dict[str, Any]) -> Machine:
+def register(s: Session, key_id: str, machine_id: str, pool: str | None, info: dict[str, Any],
+             admin: bool = False) -> Machine:
+    """Register (or update) a machine for machine key ``key_id``. A machine key registers only the
+    machine id and the pools an operator assigned it (``hollowprint keys assign`` or
+    ``PUT /v1/keys/{id}/assignment``); ``admin`` (an admin's key, or keyless loopback mode) may
+    register any."""
+    if not admin:
+        ak = s.get(ApiKey, key_id)
+        if ak is None or ak.machine_id is None:
+            raise Forbidden(f"machine key {key_id} is not assigned to a machine: an operator assigns it its machine "
+                            "id and pools first (hollowprint keys assign, or PUT /v1/keys/{key_id}/assignment)",
+                            code="machine_not_assigned")
+        if machine_id != ak.machine_id:
+            raise Forbidden(f"machine key {key_id} is assigned machine {ak.machine_id!r}, not {machine_id!r}",
+                            code="machine_key_mismatch", assigned=ak.machine_id)
+        if pool is not None and pool not in (ak.pools or []):
+            raise Forbidden(f"machine key {key_id} is not assigned pool {pool!r} (assigned: "
+                            f"{', '.join(ak.pools or []) or 'none'})", code="pool_not_assigned",
+                            assigned=ak.pools or [])
     m = s.get(Machine, machine_id)
     now = utcnow()
     if m is None:
@@ -53,6 +71,13 @@ def get_own(s: Session, key_id: str, machine_id: str, admin: bool = False) -> Ma
 
 
 def heartbeat(s: Session, m: Machine, state: str, job_id: str | None, layer: int | None, info: dict) -> Machine:
+    """The agent is alive. The job it names is recorded only when the machine holds it (claimed by
+    this machine and printing): a heartbeat cannot attach the machine to somebody else's job. It
+    still counts as a sign of life (an agent whose claim lapsed keeps beating until it learns so)."""
+    if job_id is not None:
+        job = s.get(Job, job_id)
+        if job is None or job.machine_id != m.id or job.state != JobState.printing.value:
+            job_id, layer = None, None
     m.state, m.job_id, m.layer, m.last_seen = state, job_id, layer, utcnow()
     if info:
         m.info = {**(m.info or {}), **info}

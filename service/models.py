@@ -71,6 +71,9 @@ class ApiKey(Base):
     secret_hash: Mapped[str] = mapped_column(String(64))                 # sha256 hex of the secret part
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
     revoked_at: Mapped[datetime | None] = mapped_column(default=None)
+    # a machine key's assignment by an operator: the one machine id it may register, and its pools
+    machine_id: Mapped[str | None] = mapped_column(String(64), default=None)
+    pools: Mapped[list[str] | None] = mapped_column(JSON, default=None)
 
 
 class Job(Base):

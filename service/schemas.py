@@ -2,9 +2,9 @@
 from __future__ import annotations
 
 from datetime import UTC, datetime
-from typing import Any
+from typing import Annotated, Any
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from .models import Artefact, Job, JobEvent
 
@@ -154,11 +154,46 @@ _ID = r"^[A-Za-z0-9_.\-]+$"
 MAX_LAYER = 2 ** 31 - 1
 
 
+#: the largest ``info`` object an agent may send (JSON bytes): agent version, robot model, ...
+MAX_INFO_BYTES = 4096
+
+
+def _bounded_info(v: dict[str, Any]) -> dict[str, Any]:
+    import json
+    if len(json.dumps(v, separators=(",", ":"), default=str)) > MAX_INFO_BYTES:
+        raise ValueError(f"info takes at most {MAX_INFO_BYTES} bytes of JSON")
+    return v
+
+
+class KeyAssignment(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    machine_id: str = Field(min_length=1, max_length=64, pattern=_ID, description="the one machine id the key registers")
+    pools: list[Annotated[str, Field(min_length=1, max_length=64, pattern=_ID)]] = Field(
+        default_factory=list, max_length=16, description="the pools it may register that machine in")
+
+
+class KeyPublic(BaseModel):
+    id: str
+    name: str
+    role: str
+    machine_id: str | None = None
+    pools: list[str] = Field(default_factory=list)
+    revoked: bool = False
+
+    @classmethod
+    def of(cls, k) -> KeyPublic:
+        return cls(id=k.id, name=k.name, role=k.role, machine_id=k.machine_id, pools=list(k.pools or []),
+                   revoked=k.revoked_at is not None)
+
+
 class MachineRegister(BaseModel):
     model_config = ConfigDict(extra="forbid")
     machine_id: str = Field(min_length=1, max_length=64, pattern=_ID)
     pool: str | None = Field(None, min_length=1, max_length=64, pattern=_ID)
-    info: dict[str, Any] = Field(default_factory=dict, description="agent version, robot model, ...")
+    info: dict[str, Any] = Field(default_factory=dict, description="agent version, robot model, ... "
+                                                                  f"(at most {MAX_INFO_BYTES} bytes of JSON)")
+
+    _info = field_validator("info")(_bounded_info)
 
 
 #: a machine not heard from (heartbeat, claim, lease renewal or progress) for this long is offline
@@ -192,7 +227,9 @@ class MachineHeartbeat(BaseModel):
     state: str = Field(pattern=r"^(idle|printing|paused|fault|offline)$")
     job_id: str | None = Field(None, max_length=32)
     layer: int | None = Field(None, ge=0, le=MAX_LAYER)
-    info: dict[str, Any] = Field(default_factory=dict)
+    info: dict[str, Any] = Field(default_factory=dict, description=f"at most {MAX_INFO_BYTES} bytes of JSON")
+
+    _info = field_validator("info")(_bounded_info)
 
 
 class Claim(BaseModel):

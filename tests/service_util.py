@@ -154,8 +154,11 @@ def start_worker(env: dict[str, str], log: Path, concurrency: int = 1) -> Proc:
     return Proc(hollowprint("worker", "--concurrency", str(concurrency), "--log-level", "info"), env, log)
 
 
-def create_key(env: dict[str, str], role: str, name: str = "test") -> str:
-    out = subprocess.run(hollowprint("keys", "create", "--role", role, "--name", name), env=env, cwd=ROOT,
+def create_key(env: dict[str, str], role: str, name: str = "test", machine: str | None = None,
+               pools: list[str] | None = None) -> str:
+    """``hollowprint keys create``; a machine key may be assigned its machine id and pools."""
+    extra = (["--machine", machine] if machine else []) + [a for p in pools or [] for a in ("--pool", p)]
+    out = subprocess.run(hollowprint("keys", "create", "--role", role, "--name", name, *extra), env=env, cwd=ROOT,
                          capture_output=True, text=True, timeout=60)
     assert out.returncode == 0, out.stderr
     return out.stdout.strip()

@@ -8,7 +8,7 @@ import re
 
 import numpy as np
 import pytest
-from test_agent_sim import client, job, planned_and_released, program_of, svc  # noqa: F401  (fixtures)
+from test_agent_sim import assign_machine, client, job, planned_and_released, program_of, svc  # noqa: F401  (fixtures)
 from test_ur_driver import fake  # noqa: F401  (fixture: the fake controller under its inter-process lock)
 
 from machine_agent.agent import Agent
@@ -31,6 +31,7 @@ def hard_deadline():
 def test_a_job_printed_on_the_fake_controller(svc, fake, tmp_path):  # noqa: F811
     fake.restart({"time_scale": 200.0})
     jid, n = planned_and_released(svc, machine="ur5-fake")
+    assign_machine(svc, "machine", "ur5-fake")
     cfg = AgentConfig.from_mapping({
         "service": {"url": svc["url"], "machine_id": "ur5-fake", "key": svc["keys"]["machine"]},
         "robot": {"host": "127.0.0.1", "driver": "ur_rtde"},

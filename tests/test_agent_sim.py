@@ -54,7 +54,16 @@ def planned_and_released(svc, machine="sim-1", pool=None) -> tuple[str, int]:
         return jid, r.json()["summary"]["layers"]
 
 
+def assign_machine(svc, key: str, machine: str, pool: str | None = None) -> None:
+    """The operator assigns machine key ``key`` the machine id (and pool) its agent registers."""
+    kid = svc["keys"][key].split("_")[1]
+    with client(svc, "operator") as c:
+        r = c.put(f"/v1/keys/{kid}/assignment", json={"machine_id": machine, "pools": [pool] if pool else []})
+        assert r.status_code == 200, r.text
+
+
 def make_agent(svc, tmp_path, driver=None, machine="sim-1", pool=None, key="machine") -> Agent:
+    assign_machine(svc, key, machine, pool)
     cfg = AgentConfig.from_mapping({
         "service": {"url": svc["url"], "machine_id": machine, "key": svc["keys"][key], "pool": pool},
         "robot": {"driver": "sim"}, "extruder": {"driver": "sim"},

@@ -223,7 +223,8 @@ def api(tmp_path_factory):
     with pg_database() as url:
         s = Settings(data_dir=d, database_url=url)
         with TestClient(create_app(s, celery_app=make_celery(s)), raise_server_exceptions=False) as client:
-            keys = {r: create_key(url, f"fuzz-{r}", r)[0] for r in ("submitter", "machine")}
+            keys = {"submitter": create_key(url, "fuzz-submitter", "submitter")[0],
+                    "machine": create_key(url, "fuzz-machine", "machine", machine_id="fuzz-hb")[0]}
             yield client, {r: {"Authorization": f"Bearer {k}"} for r, k in keys.items()}
 
 

@@ -57,7 +57,16 @@ def release(w, jid, **target):
     assert r.status_code == 200, r.text
 
 
+def assign(w, who, mid, pools=()):
+    """The operator assigns machine key ``who`` machine ``mid`` and ``pools`` (issue 17 item 5)."""
+    kid = w["k"][who].split("_")[1]
+    r = w["c"].put(f"/v1/keys/{kid}/assignment", json={"machine_id": mid, "pools": list(pools)}, headers=H(w, "op"))
+    assert r.status_code == 200, r.text
+    return r.json()
+
+
 def register(w, who, mid, pool=None):
+    assign(w, who, mid, [pool] if pool else [])
     r = w["c"].post("/v1/machines", json={"machine_id": mid, "pool": pool, "info": {"agent": "test"}},
                     headers=H(w, who))
     assert r.status_code == 200, r.text
@@ -85,6 +94,48 @@ def test_machine_keys_are_bound_to_their_machine(w, machines):
     ms = c.get("/v1/machines", headers=H(w, "op")).json()
     assert {m["id"] for m in ms} >= {"ur5-a", "ur5-b", "ur5-c"}
     assert {m["id"] for m in c.get("/v1/machines", headers=H(w, "m1")).json()} == {"ur5-a"}
+
+
+def test_a_machine_key_registers_only_what_an_operator_assigned_it(tmp_path):
+    """Issue 17 item 5: a machine key chose its own pool and id (and could claim any pool's jobs).
+    Now an unassigned key registers nothing, an assigned one only its machine id, in its pools;
+    only operators and admins assign, and only machine keys are assigned."""
+    settings = Settings(data_dir=tmp_path, plate_confirm=False)
+    client, keys = _world(settings, tmp_path)
+    w2 = {"c": client, "k": keys, "s": settings}
+    try:
+        c = client
+        r = c.post("/v1/machines", json={"machine_id": "ur5-x", "pool": "cell"}, headers=H(w2, "m1"))
+        assert r.status_code == 403 and r.json()["error"]["code"] == "machine_not_assigned"
+        kid = keys["m1"].split("_")[1]
+        for who in ("sub", "m1"):                                       # not theirs to assign
+            r = c.put(f"/v1/keys/{kid}/assignment", json={"machine_id": "ur5-x"}, headers=H(w2, who))
+            assert r.status_code == 403 and r.json()["error"]["code"] == "role_forbidden"
+        sub_id = keys["sub"].split("_")[1]
+        r = c.put(f"/v1/keys/{sub_id}/assignment", json={"machine_id": "ur5-x"}, headers=H(w2, "op"))
+        assert r.status_code == 422 and r.json()["error"]["code"] == "assignment_invalid"
+        assert c.put("/v1/keys/000000000000/assignment", json={"machine_id": "x"}, headers=H(w2, "op")).status_code == 404
+        got = assign(w2, "m1", "ur5-x", ["cell"])
+        assert got["machine_id"] == "ur5-x" and got["pools"] == ["cell"] and got["role"] == "machine"
+        r = c.post("/v1/machines", json={"machine_id": "ur5-y"}, headers=H(w2, "m1"))       # another id
+        assert r.status_code == 403 and r.json()["error"]["code"] == "machine_key_mismatch"
+        r = c.post("/v1/machines", json={"machine_id": "ur5-x", "pool": "other"}, headers=H(w2, "m1"))
+        assert r.status_code == 403 and r.json()["error"]["code"] == "pool_not_assigned"
+        r = c.post("/v1/machines", json={"machine_id": "ur5-x", "pool": "cell"}, headers=H(w2, "m1"))
+        assert r.status_code == 200 and r.json()["pool"] == "cell"
+        # a second key assigned the same id cannot take over the registered machine
+        assign(w2, "m2", "ur5-x")
+        r = c.post("/v1/machines", json={"machine_id": "ur5-x"}, headers=H(w2, "m2"))
+        assert r.status_code == 403 and r.json()["error"]["code"] == "machine_key_mismatch"
+        # heartbeats: bounded info, and a job the machine does not hold is not recorded
+        r = c.post("/v1/machines/ur5-x/heartbeat", json={"state": "idle", "info": {"x": "y" * 5000}},
+                   headers=H(w2, "m1"))
+        assert r.status_code == 422
+        r = c.post("/v1/machines/ur5-x/heartbeat", json={"state": "printing", "job_id": "j" * 20, "layer": 3},
+                   headers=H(w2, "m1"))
+        assert r.status_code == 200 and r.json()["job_id"] is None
+    finally:
+        client.__exit__(None, None, None)
 
 
 def test_full_print_and_visibility(w, machines):

@@ -38,7 +38,9 @@ EXAMPLE = ROOT / "planner" / "data" / "example_column.stl"
 def svc(tmp_path_factory):
     d = tmp_path_factory.mktemp("webui")
     env = service_env(d / "data", plate_confirm="true")          # the default: the machines page shows the plate
-    keys = {r: create_key(env, r, f"{r}-ui") for r in ("submitter", "operator", "machine")}
+    keys = {r: create_key(env, r, f"{r}-ui") for r in ("submitter", "operator")}
+    keys["machine"] = create_key(env, "machine", "machine-ui", machine="ur5-ui", pools=["cell-ui"])
+    keys["machine2"] = create_key(env, "machine", "machine-list", machine="ur5-list")
     api, url = start_api(env, d / "api.log", worker=True)
     yield {"url": url, "keys": keys, "dir": d, "api": api}
     api.stop()
@@ -323,7 +325,7 @@ def test_the_name_filter_and_cancel_from_the_job_list(page, svc):
         assert c.get(f"/v1/jobs/{ids['beta-column']}").json()["state"] == "cancelled"
         assert c.post(f"/v1/jobs/{ids['alpha-bracket']}/release", json={"machine": "ur5-list"}).status_code == 200
     # a print is stopped from the list with two clicks; the robot gets the cancel with its lease
-    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['machine']}"}) as m:
+    with httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys']['machine2']}"}) as m:
         assert m.post("/v1/machines", json={"machine_id": "ur5-list", "info": {}}).status_code in (200, 201)
         tok = m.post("/v1/machines/ur5-list/claim").json()["token"]
         lease = {"machine_id": "ur5-list", "token": tok}

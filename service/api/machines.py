@@ -41,7 +41,8 @@ def register_machine(ctx: Ctx, caller: Caller, body: MachineRegister) -> Machine
     """The first registration binds the machine id to the calling machine key."""
     require(caller, Role.machine)
     with session_scope(ctx.db) as s:
-        return MachinePublic.of(mx.register(s, caller.key_id, body.machine_id, body.pool, body.info))
+        return MachinePublic.of(mx.register(s, caller.key_id, body.machine_id, body.pool, body.info,
+                                            admin=caller.role == Role.admin))
 
 
 @router.get("/machines", response_model=list[MachinePublic], responses=E, summary="Machines and what they do")
