@@ -15,6 +15,10 @@
 #     WEBHOOK_SECRET       HMAC-SHA256 key that signs webhook deliveries (`openssl rand -hex 32`)
 #   optional
 #     MINIO_BUCKET         bucket of the artefact store, created by minio-init (hollowprint)
+#     API_BIND             host address the API is published on (127.0.0.1: this host only).
+#                          The API speaks plain HTTP: to serve other hosts, put a TLS-terminating
+#                          reverse proxy (Caddy, nginx, Traefik) in front of it on this host and
+#                          keep API_BIND at 127.0.0.1; set 0.0.0.0 only on a network you trust
 #     API_PORT             host port of the API (8000)
 #     MINIO_CONSOLE_PORT   host port of the MinIO console, on 127.0.0.1 only (9001)
 #     IMAGE_TAG            tag of the image that `build` produces and all services run (latest)
@@ -84,7 +88,7 @@ services:
       HOLLOWPRINT_HOST: 0.0.0.0
       HOLLOWPRINT_PORT: "8000"
     ports:
-      - "${API_PORT:-8000}:8000"
+      - "${API_BIND:-127.0.0.1}:${API_PORT:-8000}:8000"     # loopback by default: TLS goes in front
     depends_on: *server-deps
     healthcheck:
       test: ["CMD", "python", "-c", "import urllib.request; urllib.request.urlopen('http://127.0.0.1:8000/healthz', timeout=4)"]

@@ -24,7 +24,7 @@ Pose6 = tuple[float, float, float, float, float, float]
 class AcMachineConfig(BaseModel):
     """Table-table A/C machine (see :mod:`planner.machine_ac` for the kinematic model)."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     name: str = "ac-table-table"
     a_center: Vec3 = Field((0.0, 0.0, 0.0), description="a point on the A axis, machine frame, mm")
     c_center: Vec3 = Field((0.0, 0.0, 0.0), description="a point on the C axis at A = 0, machine frame, mm")
@@ -51,7 +51,7 @@ class NozzleModel(BaseModel):
     """Collision model of the print head: a cone from the tip along the nozzle axis, then a
     cylinder (heater block, hot end, carriage) above it."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     cone_half_angle: float = Field(30.0, gt=0, lt=89, description="degrees")
     cone_height: float = Field(6.0, gt=0, description="mm")
     cylinder_radius: float = Field(12.0, gt=0, description="mm")
@@ -68,7 +68,7 @@ class BoxObstacle(BaseModel):
     """A fixed obstacle in the cell: a box in the robot's base frame (enclose a mesh, a fixture or
     a wall in one or more boxes)."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     name: str = Field(..., min_length=1, max_length=60, description="named in refusals and the report")
     center: Vec3 = Field(..., description="box centre in the base frame, mm")
     size: Vec3 = Field(..., description="edge lengths along the box's own axes, mm")
@@ -85,7 +85,7 @@ class HullObstacle(BaseModel):
     """A fixed obstacle given by points (e.g. a fixture mesh's vertices, base frame, mm): the
     arm keeps clear of their convex hull."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     name: str = Field(..., min_length=1, max_length=60, description="named in refusals and the report")
     vertices: list[Vec3] = Field(..., min_length=4, max_length=20_000, description="points in the base frame, mm")
 
@@ -105,7 +105,7 @@ class ToolCapsule(BaseModel):
     """Part of the tool (nozzle holder, extruder) as a capsule: a segment and a radius in the
     flange frame (DH frame 6: z out of the flange), mm."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     a: Vec3
     b: Vec3
     radius: float = Field(..., gt=0, le=300)
@@ -116,7 +116,7 @@ class Ur5Cell(BaseModel):
     obstacles, the tool's capsules and the links' radii. The table is ``table_z``; every link
     keeps ``link_clearance`` from all of them and from the part printed so far."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     plate_size: tuple[float, float] = Field((300.0, 300.0), description="plate extent along its x and y, centred "
                                                                           "on the plate origin, mm")
     plate_thickness: float = Field(10.0, ge=0, description="the plate box reaches this far below its surface, mm")
@@ -152,7 +152,7 @@ class Ur5Calibration(BaseModel):
       frame) past a fixed nozzle at ``nozzle_pose`` (its z axis along the flow).
     """
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     mount: Literal["nozzle_on_robot", "part_on_robot"] = "nozzle_on_robot"
     plate_pose: Pose6 = Field((0.0, -400.0, 0.0, 0.0, 0.0, 0.0), description="plate frame in the base frame")
     tool_offset: Pose6 = Field((0.0, 0.0, 120.0, 0.0, 0.0, 0.0), description="TCP (nozzle tip or plate) in the flange frame")
@@ -173,7 +173,8 @@ class Ur5Calibration(BaseModel):
     min_elbow: float = Field(0.05, ge=0, lt=1, description="smallest |sin q3| allowed")
     min_shoulder_mm: float = Field(20.0, ge=0, description="smallest distance of the wrist from the base axis, mm")
     max_joint_step: float = Field(0.5, gt=0, description="largest joint change between waypoints, rad")
-    max_tcp_speed: float = Field(250.0, gt=0, description="mm/s; faster moves fail the preflight")
+    max_tcp_speed: float = Field(250.0, gt=0, le=1000.0,
+                                 description="mm/s; faster moves fail the preflight (the UR5 tops out at 1 m/s)")
 
 
     @property
@@ -185,7 +186,7 @@ class Ur5Calibration(BaseModel):
 
 
 class MachineConfig(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     ac: AcMachineConfig = AcMachineConfig()
     ur5: Ur5Calibration = Ur5Calibration()
     nozzle: NozzleModel = NozzleModel()

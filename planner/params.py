@@ -35,8 +35,8 @@ class PlanParams(BaseModel):
     geodesic_threshold: float | None = Field(None, gt=0, description="radius of N(S0), mm (default k_max)")
     max_tilt: float = Field(90.0, gt=0, le=90, description="largest angle of a build direction from +Z, degrees")
     clearance: float = Field(5.0, gt=0, description="retract distance along n before a rotation, mm")
-    print_speed: float = Field(20.0, gt=0, description="mm/s")
-    travel_speed: float = Field(60.0, gt=0, description="mm/s")
+    print_speed: float = Field(20.0, gt=0, le=500.0, description="mm/s")
+    travel_speed: float = Field(60.0, gt=0, le=1000.0, description="mm/s")
     plate_contact: float = Field(0.1, ge=0, le=2, description="mm: facets whose corners all lie within this height "
                                                              "of the plate rest on it (spec §2 tolerances)")
     overhang_feature: float | None = Field(

@@ -248,19 +248,22 @@ def verify_support(part: Part, layers: list[Layer], sp: SupportPlan, patches: li
             if loose_layers <= 3:
                 problems.append(f"layer {j}: {loose:.3g} mm² of support stand on nothing below")
     cent = part.centroids
+    # each patch facet's centroid, moved along its layer's normal onto the plane below, against
+    # that layer's support grown by half a bead (one vectorised test per layer)
+    faces = np.concatenate([pt.faces for pt in patches]) if patches else np.zeros(0, np.int64)
+    held_face = np.zeros(len(part.faces), bool)
+    for L in np.unique(over_layer[faces]):
+        if L <= 0 or sp.polygons[L - 1].is_empty:
+            continue
+        fs = faces[over_layer[faces] == L]
+        po, pn = _plane(layers[L - 1])
+        n = over_n[fs]
+        x = cent[fs] - (((cent[fs] - po) @ pn) / (n @ pn))[:, None] * n
+        u, v = plane_frame(pn)
+        held_face[fs] = shapely.contains_xy(sp.polygons[L - 1].buffer(0.5 * R0), (x - po) @ u, (x - po) @ v)
     held_patches = 0
     for pt in patches:
-        held = 0
-        for f in pt.faces:
-            L = int(over_layer[f])
-            if L <= 0 or sp.polygons[L - 1].is_empty:
-                continue
-            po, pn = _plane(layers[L - 1])
-            n = over_n[f]
-            x = cent[f] - (((cent[f] - po) @ pn) / float(n @ pn)) * n
-            u, v = plane_frame(pn)
-            if sp.polygons[L - 1].buffer(0.5 * R0).contains(shapely.Point((x - po) @ u, (x - po) @ v)):
-                held += 1
+        held = int(held_face[pt.faces].sum())
         if held >= HELD_SHARE * len(pt.faces):
             held_patches += 1
         else:

@@ -22,6 +22,20 @@ _lock = threading.Lock()
 MIGRATIONS = Path(__file__).with_name("migrations")
 
 
+def _private_sqlite_file(path: Path) -> None:
+    """The SQLite file holds the key hashes and every job: readable by its owner only (0600, and
+    its folder 0700 when we create it), as are its -wal and -shm companions SQLite makes beside it."""
+    import os
+    if not path.parent.exists():
+        path.parent.mkdir(parents=True, exist_ok=True, mode=0o700)
+    for p in (path, path.with_name(path.name + "-wal"), path.with_name(path.name + "-shm")):
+        if p == path and not p.exists():
+            fd = os.open(p, os.O_CREAT | os.O_WRONLY, 0o600)
+            os.close(fd)
+        if p.exists():
+            os.chmod(p, 0o600)
+
+
 def engine_for(url: str) -> Engine:
     """One engine per URL and process."""
     with _lock:
@@ -30,7 +44,7 @@ def engine_for(url: str) -> Engine:
             if url.startswith("sqlite"):
                 path = url.split("///", 1)[-1]
                 if path and path != ":memory:":
-                    Path(path).parent.mkdir(parents=True, exist_ok=True)
+                    _private_sqlite_file(Path(path))
                 eng = create_engine(url, connect_args={"timeout": 30, "check_same_thread": False})
                 event.listen(eng, "connect", _sqlite_pragmas)
                 event.listen(eng, "begin", _sqlite_begin)

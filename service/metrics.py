@@ -5,6 +5,7 @@ costs microseconds on the hot status endpoint.
 """
 from __future__ import annotations
 
+import threading
 import time
 
 from prometheus_client import CONTENT_TYPE_LATEST, CollectorRegistry, Counter, Gauge, Histogram, generate_latest
@@ -43,12 +44,21 @@ class MetricsMiddleware:
             LATENCY.labels(path).observe(time.perf_counter() - t0)
 
 
+#: the jobs-per-state gauge is read from the database at most this often (s)
+METRICS_TTL = 10.0
+_counted = {"at": -1e9, "db": None}
+_count_lock = threading.Lock()
+
+
 def render_metrics(db_url: str) -> tuple[bytes, str]:
     from .db import session_scope
     from .models import Job, JobState
 
-    with session_scope(db_url, write=False) as s:
-        counts = dict(s.execute(select(Job.state, func.count()).group_by(Job.state)).all())
-    for st in JobState:
-        JOBS.labels(st.value).set(counts.get(st.value, 0))
+    with _count_lock:
+        if _counted["db"] != db_url or time.monotonic() - _counted["at"] > METRICS_TTL:
+            with session_scope(db_url, write=False) as s:
+                counts = dict(s.execute(select(Job.state, func.count()).group_by(Job.state)).all())
+            for st in JobState:
+                JOBS.labels(st.value).set(counts.get(st.value, 0))
+            _counted.update(at=time.monotonic(), db=db_url)
     return generate_latest(REGISTRY), CONTENT_TYPE_LATEST

@@ -272,6 +272,39 @@ def parse_params_field(raw: str | None) -> PlanParams:
         raise Unprocessable(exc.message, code="params_invalid", errors=exc.details.get("errors", [])) from None
 
 
+#: the multipart field ``machine`` (a machine configuration) is at most this long
+MAX_MACHINE_CHARS = 256 * 1024
+
+
+def parse_machine_field(raw: str | None) -> dict | None:
+    """The multipart field ``machine``: a JSON object of :class:`planner.machine_config.MachineConfig`
+    fields, validated; returns the document (None when absent). Not JSON, non-finite numbers or
+    nesting too deep for the parser → 422 ``machine_invalid_json``; too long or invalid → 422
+    ``machine_invalid``."""
+    from planner.errors import PlanError
+    from planner.machine_config import MachineConfig
+    if raw is None or not raw.strip():
+        return None
+    if len(raw) > MAX_MACHINE_CHARS:
+        raise Unprocessable(f"the machine field is longer than {MAX_MACHINE_CHARS} characters", code="machine_invalid")
+    try:
+        doc = json.loads(raw, parse_constant=_no_constant, parse_float=_finite_float)
+    except json.JSONDecodeError as exc:
+        raise Unprocessable(f"the machine field is not valid JSON: {exc.msg} (line {exc.lineno}, column {exc.colno})",
+                            code="machine_invalid_json") from None
+    except (ValueError, RecursionError) as exc:
+        raise Unprocessable(f"the machine field is not valid JSON: {exc}"[:300], code="machine_invalid_json") from None
+    if not isinstance(doc, dict):
+        raise Unprocessable(f"the machine field must be a JSON object, not {_json_kind(doc)}", code="machine_invalid")
+    try:
+        MachineConfig.from_mapping(doc)
+    except PlanError as exc:
+        raise Unprocessable(exc.message, code="machine_invalid", **exc.details) from None
+    except RecursionError:
+        raise Unprocessable("the machine field nests too deeply", code="machine_invalid") from None
+    return doc
+
+
 def _json_kind(value: Any) -> str:
     return {list: "an array", str: "a string", bool: "a boolean", type(None): "null"}.get(
         type(value), "a number")

@@ -289,10 +289,29 @@ def test_sse_stream_ends_with_the_final_state(env, done_job):
 
 def test_metrics(env, done_job):
     assert env["client"].get(f"/v1/jobs/{done_job}", headers=H(env, "submitter")).status_code == 200
-    r = env["client"].get("/metrics")
+    # issue 17 item 9: no key, or a submitter's, gets no metrics
+    err(env["client"].get("/metrics"), 401, "unauthorized")
+    err(env["client"].get("/metrics", headers=H(env, "submitter")), 403, "role_forbidden")
+    from service import metrics as m
+    m._counted["at"] = -1e9                       # the count is cached: read it afresh for this test
+    r = env["client"].get("/metrics", headers=H(env, "operator"))
     assert r.status_code == 200
     assert 'hollowprint_jobs{state="succeeded"}' in r.text
     assert 'route="/v1/jobs/{job_id}",status="200"' in r.text
+    # many scrapes, one GROUP BY (counted, not timed)
+    from sqlalchemy import event
+
+    from service.db import engine_for
+    seen = []
+    hook = lambda conn, cur, stmt, *a: seen.append(stmt) if "GROUP BY" in stmt.upper() else None  # noqa: E731
+    eng = engine_for(env["settings"].database_url)
+    event.listen(eng, "before_cursor_execute", hook)
+    try:
+        for _ in range(20):
+            assert env["client"].get("/metrics", headers=H(env, "operator")).status_code == 200
+    finally:
+        event.remove(eng, "before_cursor_execute", hook)
+    assert len(seen) <= 1, seen
 
 
 def test_events_record_actor_and_time(env, done_job):
@@ -320,3 +339,28 @@ def test_infrastructure_outages_are_503_not_500(tmp_path):
         c.app.state.ctx.settings = settings.model_copy(update={"database_url": "postgresql+psycopg://nobody@127.0.0.1:1/x"})
         r = c.get("/v1/jobs")
         assert r.status_code == 503 and r.json()["error"]["code"] == "database_unavailable"
+
+
+@pytest.mark.parametrize("machine,code", [
+    ("[" * 50_000 + "]" * 50_000, "machine_invalid_json"),            # nesting the parser cannot take
+    ('{"ur5": {"max_tcp_speed": 1e999}}', "machine_invalid_json"),    # an infinite speed
+    ('{"ur5": {"max_tcp_speed": 1e300}}', "machine_invalid"),         # a finite absurd one
+    ('{"ur5": {"max_tcp_speed": NaN}}', "machine_invalid_json"),
+    ("[1, 2]", "machine_invalid"),
+    ("x" * 300_000, "machine_invalid"),
+])
+def test_a_bad_machine_field_is_a_422_never_a_500(env, machine, code):
+    """Issue 17 item 9: 50,000 nested '[' in the machine field gave a 500 (RecursionError), and
+    1e999 was accepted as a speed."""
+    err(submit(env, machine=machine), 422, code)
+
+
+def test_the_sqlite_database_is_private(env):
+    """Issue 17 item 9: the SQLite file (key hashes, every job) was world-readable."""
+    import stat
+    url = env["settings"].database_url
+    assert url.startswith("sqlite")
+    path = Path(url.split("///", 1)[-1])
+    for p in (path, path.with_name(path.name + "-wal")):
+        if p.exists():
+            assert stat.S_IMODE(p.stat().st_mode) & 0o077 == 0, (p, oct(p.stat().st_mode))

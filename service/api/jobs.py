@@ -13,9 +13,6 @@ from fastapi.responses import StreamingResponse
 from sqlalchemy import select
 from sqlalchemy.exc import IntegrityError
 
-from planner.errors import PlanError
-from planner.machine_config import MachineConfig
-
 from .. import jobs as crud
 from ..access import job_visible
 from ..auth import require
@@ -33,7 +30,7 @@ from ..schemas import (
     ReleaseRequest,
     TransitionPublic,
 )
-from ..uploads import check_mesh_upload, parse_params_field
+from ..uploads import check_mesh_upload, parse_machine_field, parse_params_field
 from .deps import Caller, Ctx
 
 router = APIRouter(prefix="/jobs", tags=["jobs"])
@@ -80,15 +77,7 @@ def submit_job(ctx: Ctx, caller: Caller, response: Response,
         raise PayloadTooLarge(f"the upload exceeds the cap of {cap / 2**20:.0f} MiB", limit=cap)
     p = parse_params_field(params)
     params_doc = p.model_dump(mode="json", exclude_defaults=True)
-    machine_doc = None
-    if machine:
-        try:
-            machine_doc = json.loads(machine)
-            MachineConfig.from_mapping(machine_doc)
-        except ValueError:
-            raise Unprocessable("the machine field is not valid JSON", code="machine_invalid_json") from None
-        except PlanError as exc:
-            raise Unprocessable(exc.message, code="machine_invalid", **exc.details) from None
+    machine_doc = parse_machine_field(machine)
     if webhook_url:
         from ..webhooks import check_webhook_url
         webhook_url = check_webhook_url(webhook_url, ctx.settings)

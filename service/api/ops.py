@@ -6,8 +6,10 @@ import asyncio
 from fastapi import APIRouter, Response
 from fastapi.responses import JSONResponse
 
+from ..auth import require
 from ..db import ping
 from ..metrics import render_metrics
+from ..models import Role
 from ..schemas import ErrorBody, Health, WhoAmI
 from .deps import Caller, Ctx
 
@@ -44,9 +46,13 @@ def _broker_ping(ctx) -> None:
         conn.ensure_connection(max_retries=1, timeout=2)
 
 
-@router.get("/metrics", response_class=Response, responses={200: {"content": {"text/plain": {}}}},
-            summary="Prometheus metrics")
-def metrics(ctx: Ctx) -> Response:
+@router.get("/metrics", response_class=Response, responses={200: {"content": {"text/plain": {}}},
+                                                         401: {"model": ErrorBody}, 403: {"model": ErrorBody}},
+            summary="Prometheus metrics (operators and admins; scrape with a bearer key)")
+def metrics(ctx: Ctx, caller: Caller) -> Response:
+    """Request counts and latencies per route, jobs per state. The job counts are one ``GROUP BY``
+    at most every ``METRICS_TTL`` seconds, however often the route is called."""
+    require(caller, Role.operator)
     body, ctype = render_metrics(ctx.db)
     return Response(body, media_type=ctype)
 
