@@ -12,6 +12,7 @@ from .api import artefacts, feed, jobs, keys, machines, ops
 from .auth import KeyChecker
 from .db import migrate
 from .errors import install_handlers
+from .keyless import KeylessGuard
 from .metrics import MetricsMiddleware
 from .settings import Settings, get_settings
 from .store import open_store
@@ -61,6 +62,8 @@ def create_app(settings: Settings | None = None, celery_app=None) -> FastAPI:
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_upload_bytes + 64 * 1024,
                        applies_to=lambda path: path.startswith("/v1/"))
     app.add_middleware(MetricsMiddleware)
+    if not settings.auth:
+        app.add_middleware(KeylessGuard, bound=settings.host)       # DNS rebinding and cross-site requests
     app.openapi = lambda: openapi_schema(app)
     return app
 
@@ -72,8 +75,8 @@ def openapi_schema(app: FastAPI) -> dict:
     doc = get_openapi(title=app.title, version=app.version, description=app.description, routes=app.routes)
     for route, path in doc.get("paths", {}).items():
         for op in path.values():
-            if not route.startswith("/v1/"):
-                op["security"] = []                 # health and metrics need no key
+            if not route.startswith("/v1/") and route != "/metrics":
+                op["security"] = []                 # health needs no key
             resp = op.get("responses", {})
             if "422" in resp:
                 resp["422"] = {"description": "invalid input (code says what)",

@@ -325,7 +325,7 @@ def test_infrastructure_outages_are_503_not_500(tmp_path):
     """A database or store that is down is the service's problem, said as 503 + Retry-After."""
     settings = Settings(data_dir=tmp_path, auth=False)
     app = create_app(settings, celery_app=make_celery(settings))
-    with TestClient(app) as c:
+    with TestClient(app, base_url="http://127.0.0.1") as c:                 # keyless: loopback hosts only
         store = c.app.state.ctx.store
 
         def down(*_a, **_k):
@@ -364,3 +364,33 @@ def test_the_sqlite_database_is_private(env):
     for p in (path, path.with_name(path.name + "-wal")):
         if p.exists():
             assert stat.S_IMODE(p.stat().st_mode) & 0o077 == 0, (p, oct(p.stat().st_mode))
+
+
+def test_keyless_mode_refuses_dns_rebinding_and_cross_site_requests(tmp_path):
+    """Issue 17 item 8: in keyless mode a ``Host: attacker.example`` request got the admin
+    identity, and cross-site simple requests submitted and cancelled jobs."""
+    settings = Settings(data_dir=tmp_path, auth=False)
+    app = create_app(settings, celery_app=make_celery(settings))
+    mesh = tiny_column(tmp_path / "t.stl")
+    files = {"file": ("t.stl", mesh.read_bytes())}
+    with TestClient(app, base_url="http://127.0.0.1:8000") as c:
+        assert c.get("/v1/whoami").json()["role"] == "admin"                  # loopback: served
+        assert c.get("/v1/whoami", headers={"Host": "localhost:8000"}).status_code == 200
+        assert c.get("/v1/whoami", headers={"Host": "[::1]:8000"}).status_code == 200
+        err(c.get("/v1/whoami", headers={"Host": "attacker.example"}), 421, "host_refused")
+        err(c.get("/ui/", headers={"Host": "attacker.example:8000"}), 421, "host_refused")
+        err(c.post("/v1/jobs", files=files, data={"params": FAST_PARAMS},
+                   headers={"Origin": "https://attacker.example"}), 403, "cross_origin")
+        err(c.post("/v1/jobs", files=files, data={"params": FAST_PARAMS}, headers={"Origin": "null"}), 403,
+            "cross_origin")
+        err(c.post("/v1/jobs", files=files, data={"params": FAST_PARAMS}, headers={"Sec-Fetch-Site": "cross-site"}),
+            403, "cross_origin")
+        r = c.post("/v1/jobs", files=files, data={"params": FAST_PARAMS}, headers={"Origin": "http://127.0.0.1:8000"})
+        assert r.status_code == 201, r.text                                    # the web UI's own origin
+        jid = r.json()["id"]
+        err(c.post(f"/v1/jobs/{jid}/cancel", headers={"Origin": "http://evil.test"}), 403, "cross_origin")
+        assert c.post(f"/v1/jobs/{jid}/cancel").status_code == 202               # no Origin: a script
+    # with keys (the default) the host is not checked: a page cannot attach the key anyway
+    s2 = Settings(data_dir=tmp_path / "k")
+    with TestClient(create_app(s2, celery_app=make_celery(s2))) as c:
+        assert c.get("/healthz", headers={"Host": "api.example"}).status_code == 200
