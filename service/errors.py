@@ -71,6 +71,16 @@ class RangeNotSatisfiable(ServiceError):
     status, code = 416, "range_not_satisfiable"
 
 
+class TooManyRequests(ServiceError):
+    """A key's quota is used up (``Retry-After`` says when to come back)."""
+
+    status, code = 429, "rate_limited"
+
+    def __init__(self, message: str, retry_after: float, **kw) -> None:
+        super().__init__(message, headers={"Retry-After": str(max(1, int(retry_after + 0.999)))},
+                         retry_after_s=round(float(retry_after), 1), **kw)
+
+
 class Unavailable(ServiceError):
     status, code = 503, "unavailable"
 

@@ -13,11 +13,11 @@ from dataclasses import dataclass
 from datetime import datetime, timedelta
 from typing import Any
 
-from sqlalchemy import and_, or_, select, update
+from sqlalchemy import and_, func, or_, select, update
 from sqlalchemy.orm import Session
 
 from .access import job_visible
-from .errors import Conflict, Forbidden, NotFound, Unprocessable
+from .errors import Conflict, Forbidden, NotFound, TooManyRequests, Unprocessable
 from .models import FINAL_PLANNING, Artefact, Job, JobEvent, JobState, Machine, Role, utcnow
 
 # share of the overall progress per planner stage (sums to 1)
@@ -91,6 +91,30 @@ def create_job(s: Session, **fields: Any) -> Job:
     s.flush()
     _event(s, job, None, JobState.queued.value, fields.get("owner", "?"), "submitted")
     return job
+
+
+def check_quota(s: Session, owner: str, per_minute: int, max_active: int) -> None:
+    """A key's submission quota (issue 17): at most ``per_minute`` jobs created in any 60 s and
+    ``max_active`` queued or running at once; beyond either a 429 with ``Retry-After`` (when the
+    oldest submission of the window leaves it; for active jobs a plan's typical minute). Both are
+    counted in the database, so every API process sees the same count. 0 turns a limit off."""
+    now = utcnow()
+    if per_minute:
+        since = now - timedelta(seconds=60)
+        recent = list(s.scalars(select(Job.created_at).where(Job.owner == owner, Job.created_at > since)
+                                .order_by(Job.created_at).limit(per_minute)))
+        if len(recent) >= per_minute:
+            oldest = recent[0] if recent[0].tzinfo else recent[0].replace(tzinfo=now.tzinfo)
+            raise TooManyRequests(f"this key submitted {per_minute} jobs in the last minute (the limit)",
+                                  retry_after=max(1.0, 60.0 - (now - oldest).total_seconds()),
+                                  code="rate_limited", limit=per_minute)
+    if max_active:
+        active = s.scalar(select(func.count()).select_from(Job).where(
+            Job.owner == owner, Job.state.in_((JobState.queued.value, JobState.running.value))))
+        if active >= max_active:
+            raise TooManyRequests(f"this key has {active} jobs queued or running (the limit is {max_active}): "
+                                  "wait for them, or cancel some", retry_after=30.0, code="too_many_active_jobs",
+                                  limit=max_active)
 
 
 def find_idempotent(s: Session, owner: str, key: str) -> Job | None:

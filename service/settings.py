@@ -46,6 +46,12 @@ class Settings(BaseSettings):
     key_cache_seconds: float = Field(5.0, ge=0, description="how long a checked key is trusted in memory "
                                                              "(revocation takes effect within this time)")
     sse_poll_seconds: float = Field(0.5, gt=0)
+    # --- quotas (per API key; admins are exempt; 0 turns a limit off) ---------------------
+    submit_per_minute: int = Field(60, ge=0, description="submissions per key in any 60 s (429 beyond)")
+    max_active_jobs: int = Field(50, ge=0, description="queued and running jobs per key (429 beyond)")
+    max_job_layers: int = Field(20000, ge=1, description="the largest max_layers a submission may ask for")
+    max_job_faces: int = Field(2_000_000, ge=1, description="the largest max_faces a submission may ask for")
+    max_job_extent: float = Field(1000.0, gt=0, description="mm: the largest build_volume extent a submission may ask for")
 
     # --- workers --------------------------------------------------------------------
     plan_soft_time_limit: int = Field(3600, gt=0, description="a plan is stopped (failed: time_limit) after this")

@@ -394,3 +394,41 @@ def test_keyless_mode_refuses_dns_rebinding_and_cross_site_requests(tmp_path):
     s2 = Settings(data_dir=tmp_path / "k")
     with TestClient(create_app(s2, celery_app=make_celery(s2))) as c:
         assert c.get("/healthz", headers={"Host": "api.example"}).status_code == 200
+
+
+def test_one_key_gets_429_before_its_100th_quick_submission(tmp_path):
+    """Issue 17 item 3: 300 submissions from one key in 4 s all got 201. Now a key may submit
+    ``submit_per_minute`` jobs in any minute and hold ``max_active_jobs`` queued or running; beyond,
+    429 with Retry-After, and nothing is stored. Other keys are not affected; admins are exempt."""
+    settings = Settings(data_dir=tmp_path, submit_per_minute=60, max_active_jobs=1000)
+    app = create_app(settings, celery_app=make_celery(settings))
+    with TestClient(app) as c:
+        keys = {"a": create_key(settings.database_url, "a", "submitter")[0],
+                "b": create_key(settings.database_url, "b", "submitter")[0],
+                "admin": create_key(settings.database_url, "adm", "admin")[0]}
+        mesh = tiny_column(tmp_path / "t.stl").read_bytes()
+        e = {"client": c, "keys": keys, "mesh": tmp_path / "t.stl"}
+        codes = []
+        for _ in range(100):
+            r = submit(e, role="a")
+            codes.append(r.status_code)
+            if r.status_code == 429:
+                break
+        assert codes.count(201) == 60 and codes[-1] == 429, codes
+        body = r.json()
+        assert body["error"]["code"] == "rate_limited" and 1 <= int(r.headers["retry-after"]) <= 60
+        assert submit(e, role="b").status_code == 201                     # another key: its own quota
+        assert submit(e, role="admin").status_code == 201                 # admins are exempt
+        with session_scope(settings.database_url, write=False) as s:
+            assert s.query(Job).count() == 62
+        assert len(mesh) > 0
+    # the active-job limit, and the service's caps on what one plan may ask for
+    s2 = Settings(data_dir=tmp_path / "2", submit_per_minute=0, max_active_jobs=3)
+    with TestClient(create_app(s2, celery_app=make_celery(s2))) as c:
+        keys = {"a": create_key(s2.database_url, "a", "submitter")[0]}
+        e = {"client": c, "keys": keys, "mesh": tmp_path / "t.stl"}
+        assert [submit(e, role="a").status_code for _ in range(3)] == [201] * 3
+        err(submit(e, role="a"), 429, "too_many_active_jobs")
+        big = json.dumps({"max_layers": 50_000})
+        err(submit(e, role="a", params=big), 422, "params_over_limit")
+        err(submit(e, role="a", params=json.dumps({"build_volume": [5000, 10, 10]})), 422, "params_over_limit")

@@ -56,7 +56,9 @@ def _request_hash(mesh_sha: str, params: dict, machine: dict | None, webhook: st
 
 @router.post("", status_code=201, response_model=JobDetail,
              responses={200: {"model": JobDetail, "description": "an earlier submission with this Idempotency-Key"},
-                        413: {"model": ErrorBody, "description": "upload over the size cap"}, **E, **E422},
+                        413: {"model": ErrorBody, "description": "upload over the size cap"},
+                        429: {"model": ErrorBody, "description": "the key's quota is used up (Retry-After)"},
+                        **E, **E422},
              summary="Submit a mesh for planning")
 def submit_job(ctx: Ctx, caller: Caller, response: Response,
                file: Annotated[UploadFile, File(description="the mesh: STL, OBJ, PLY, OFF or 3MF")],
@@ -90,6 +92,15 @@ def submit_job(ctx: Ctx, caller: Caller, response: Response,
             old = crud.find_idempotent(s, caller.key_id, idempotency_key)
             if old is not None:
                 return _replay(s, old, rhash, response)
+    st = ctx.settings
+    over = [f"{name} = {val} (the service allows {cap})" for name, val, cap in (
+        ("max_layers", p.max_layers, st.max_job_layers), ("max_faces", p.max_faces, st.max_job_faces),
+        ("build_volume", max(p.build_volume), st.max_job_extent)) if val > cap]
+    if over:
+        raise Unprocessable("parameters over this service's limits: " + "; ".join(over), code="params_over_limit")
+    if caller.role != Role.admin:                            # admins are exempt from the quota
+        with session_scope(ctx.db, write=False) as s:
+            crud.check_quota(s, caller.key_id, st.submit_per_minute, st.max_active_jobs)
     up = check_mesh_upload(data, file.filename, p)
     ctx.store.put_bytes(data)
     display = (name or up.filename or "mesh").strip()[:200] or "mesh"
