@@ -61,12 +61,12 @@ class Intake:
 
 
 def intake_file(path: str, params: PlanParams | None = None) -> Intake:
-    raw, data = read_mesh(path)
+    raw, data = read_mesh(path, max_faces=(params or PlanParams()).max_faces)
     return intake_raw(raw, hashlib.sha256(data).hexdigest(), params or PlanParams(), source=str(path))
 
 
 def intake_bytes(data: bytes, name: str, params: PlanParams | None = None) -> Intake:
-    raw = read_mesh_bytes(data, name)
+    raw = read_mesh_bytes(data, name, max_faces=(params or PlanParams()).max_faces)
     return intake_raw(raw, hashlib.sha256(data).hexdigest(), params or PlanParams(), source=name)
 
 

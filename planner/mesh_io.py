@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from .errors import ArchiveRejected, EmptyMesh, UnreadableMesh
+from .errors import ArchiveRejected, EmptyMesh, TooManyFaces, UnreadableMesh
 
 FORMATS = ("stl", "obj", "ply", "off", "3mf")
 
@@ -92,8 +92,42 @@ def _plausible_binary_stl(data: bytes) -> bool:
     return 84 + 50 * n == len(data)
 
 
-def read_mesh_bytes(data: bytes, name: str) -> RawMesh:
-    """Parse ``data`` (the file's bytes) as the format ``name`` suggests."""
+#: most build items and objects a 3MF may declare (trimesh's loader is quadratic in items:
+#: 20,000 of them cost a minute of CPU)
+MAX_3MF_ITEMS = 1000
+MAX_3MF_OBJECTS = 1000
+
+
+def count_faces(fmt: str, data: bytes) -> int:
+    """The triangles a file declares, read from its bytes without building any array (a bound
+    checked before parsing, so a file over ``max_faces`` costs no memory): the binary STL header,
+    ASCII STL facets, OBJ face lines, the PLY and OFF headers' face counts, 3MF ``<triangle``
+    elements. Polygons with more corners become more triangles; this counts polygons, so it
+    never exceeds the triangulated count."""
+    if fmt == "stl":
+        if data.lstrip()[:5].lower() == b"solid" and b"facet" in data[:4096]:
+            return data.count(b"facet normal")
+        return struct.unpack_from("<I", data, 80)[0] if len(data) >= 84 else 0
+    if fmt == "obj":
+        return data.count(b"\nf ") + data.startswith(b"f ")
+    if fmt == "ply":
+        m = re.search(rb"element\s+face\s+(\d+)", data[:4096])
+        return int(m.group(1)) if m else 0
+    if fmt == "off":
+        head = [ln for ln in data[:4096].splitlines() if ln.strip() and not ln.lstrip().startswith(b"#")]
+        for ln in head[:2]:
+            nums = ln.replace(b"OFF", b"").split()
+            if len(nums) >= 2 and all(x.isdigit() for x in nums[:2]):
+                return int(nums[1])
+        return 0
+    if fmt == "3mf":
+        return data.count(b"<triangle ") + data.count(b"<triangle\t") + data.count(b"<triangle\n")
+    return 0
+
+
+def read_mesh_bytes(data: bytes, name: str, max_faces: int | None = None) -> RawMesh:
+    """Parse ``data`` (the file's bytes) as the format ``name`` suggests. With ``max_faces``, a file
+    declaring more triangles is refused (:class:`TooManyFaces`) before it is parsed."""
     if not data or not data.strip():
         raise EmptyMesh("the file is empty", filename=Path(name).name)
     fmt = detect_format(name, data)
@@ -102,6 +136,12 @@ def read_mesh_bytes(data: bytes, name: str) -> RawMesh:
                              "the file size and it is not ASCII STL", filename=Path(name).name)
     if fmt == "3mf":
         data = verified_3mf(data, Path(name).name)
+    if max_faces is not None:
+        n = count_faces(fmt, data)
+        if n > max_faces:
+            raise TooManyFaces(f"the file declares {n} faces, more than the limit of {max_faces} (parameter "
+                               "max_faces); it was not parsed", faces=int(n), limit=int(max_faces),
+                               filename=Path(name).name)
     try:
         loaded = trimesh.load(io.BytesIO(data), file_type=fmt, force="mesh", process=False,
                               validate=False)
@@ -269,6 +309,10 @@ def _read_member(zf: zipfile.ZipFile, info: zipfile.ZipInfo, budget: int, filena
     return b"".join(chunks)
 
 
+_3MF_ITEM = re.compile(rb"<(?:[A-Za-z_][\w.-]*:)?item[\s/>]")
+_3MF_OBJECT = re.compile(rb"<(?:[A-Za-z_][\w.-]*:)?object[\s/>]")
+
+
 def _check_xml(buf: bytes, member: str, filename: str) -> None:
     # the byte search for a DTD below only holds for UTF-8: an XML declaration naming another
     # encoding (UTF-7 writes "<!" as "+ADwAIQ-") is refused as well
@@ -284,13 +328,19 @@ def _check_xml(buf: bytes, member: str, filename: str) -> None:
     if b"<!DOCTYPE" in buf or b"<!ENTITY" in buf:
         raise ArchiveRejected(f"the 3MF archive is refused: model part {member[:80]!r} declares a DTD or "
                               "entities (not allowed in 3MF)", filename=filename, format="3mf", member=member[:80])
+    for what, pattern, limit in (("build items", _3MF_ITEM, MAX_3MF_ITEMS), ("objects", _3MF_OBJECT, MAX_3MF_OBJECTS)):
+        n = len(pattern.findall(buf))
+        if n > limit:
+            raise ArchiveRejected(f"the 3MF archive is refused: model part {member[:80]!r} declares {n} {what}, "
+                                  f"more than the limit of {limit}", filename=filename, format="3mf",
+                                  member=member[:80], count=n, limit=limit)
 
 
-def read_mesh(path: str | Path) -> tuple[RawMesh, bytes]:
+def read_mesh(path: str | Path, max_faces: int | None = None) -> tuple[RawMesh, bytes]:
     """Read a mesh file from disk. Returns the parsed mesh and the raw bytes (for sha256)."""
     p = Path(path)
     try:
         data = p.read_bytes()
     except OSError as exc:
         raise UnreadableMesh(f"cannot read {p.name}: {exc.strerror or exc}", filename=p.name) from None
-    return read_mesh_bytes(data, p.name), data
+    return read_mesh_bytes(data, p.name, max_faces=max_faces), data

@@ -443,3 +443,44 @@ def test_genus_and_debris_uploads_are_accepted():
     crumb.apply_translation([40, 0, 0])
     up = check_mesh_upload(trimesh.util.concatenate([torus, crumb]).export(file_type="stl"), "t.stl", PlanParams())
     assert any("debris" in w for w in up.warnings)
+
+
+def _many_items_3mf(items: int) -> bytes:
+    """One small object placed ``items`` times (trimesh's loader is quadratic in build items)."""
+    tri = "".join(f'<triangle v1="0" v2="{i}" v3="{i + 1}"/>' for i in (1,))
+    obj = ('<object id="1" type="model"><mesh><vertices><vertex x="0" y="0" z="0"/><vertex x="1" y="0" z="0"/>'
+           f'<vertex x="0" y="1" z="0"/></vertices><triangles>{tri}</triangles></mesh></object>')
+    build = "".join('<item objectid="1"/>' for _ in range(items))
+    xml = ('<?xml version="1.0" encoding="UTF-8"?><model unit="millimeter" '
+           'xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02">'
+           f'<resources>{obj}</resources><build>{build}</build></model>').encode()
+    return _zip([("3D/3dmodel.model", xml)])
+
+
+def test_a_3mf_with_thousands_of_build_items_is_refused_before_parsing(monkeypatch):
+    """Issue 17 item 1: a 56 KB 3MF with 20,000 items cost 64 s of API CPU in trimesh's loader.
+    The items and objects are counted in the XML bytes first: refused, trimesh never called."""
+    monkeypatch.setattr(mesh_io.trimesh, "load", lambda *a, **k: pytest.fail("trimesh parsed the file"))
+    data = _many_items_3mf(20_000)
+    assert len(data) < 200_000
+    t0 = time.process_time()
+    with pytest.raises(errors.ArchiveRejected, match="20000 build items, more than the limit of 1000"):
+        mesh_io.read_mesh_bytes(data, "many.3mf")
+    assert time.process_time() - t0 < 5.0      # a bound on work (not a timing test): no parse happened
+
+
+@pytest.mark.parametrize("fmt", ["stl", "obj", "ply", "off", "3mf", "ascii.stl"])
+def test_face_counts_are_checked_before_any_array_is_built(monkeypatch, fmt):
+    """Issue 17 item 2: a file over max_faces was parsed in full (1.5 GB for a 1.3M-face 3MF) before
+    ``mesh_too_many_faces``. The count is read from the bytes; trimesh is never called."""
+    mesh = trimesh.creation.icosphere(subdivisions=2)                  # 320 faces
+    if fmt == "ascii.stl":
+        data, name = trimesh.exchange.stl.export_stl_ascii(mesh).encode(), "m.stl"
+    else:
+        data, name = mesh.export(file_type=fmt), f"m.{fmt}"
+        data = data.encode() if isinstance(data, str) else data
+    assert mesh_io.count_faces(mesh_io.detect_format(name, data),
+                               mesh_io.verified_3mf(data) if fmt == "3mf" else data) == 320
+    monkeypatch.setattr(mesh_io.trimesh, "load", lambda *a, **k: pytest.fail("trimesh parsed the file"))
+    with pytest.raises(errors.TooManyFaces, match="declares 320 faces, more than the limit of 100"):
+        mesh_io.read_mesh_bytes(data, name, max_faces=100)
