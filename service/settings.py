@@ -79,7 +79,9 @@ class Settings(BaseSettings):
     webhook_allow_http: bool = Field(False, description="allow plain http:// targets (tests only)")
     webhook_ca_file: Path | None = Field(None, description="extra CA bundle for webhook TLS (tests, private CAs)")
     webhook_max_attempts: int = Field(8, ge=1)
-    webhook_timeout: float = Field(5.0, gt=0)
+    webhook_timeout: float = Field(5.0, gt=0, description="s per network operation of a delivery")
+    webhook_deadline: float = Field(15.0, gt=0, description="s: a delivery attempt ends this long after it starts, "
+                                                            "whatever the receiver does")
 
     @field_validator("webhook_allow_hosts", mode="before")
     @classmethod

@@ -55,6 +55,7 @@ from datetime import UTC, datetime, timedelta
 from typing import Any
 from urllib.parse import urlsplit, urlunsplit
 
+import httpcore
 import httpx
 import idna
 from sqlalchemy import select, update
@@ -360,7 +361,7 @@ def backoff_seconds(attempts: int, rng: Callable[[], float] = random.random) -> 
 
 def lease_seconds(settings) -> float:
     """How long a claimed delivery is reserved for its sender (seconds) before others may retry it."""
-    return 60.0 + 2 * MAX_ADDRESSES * settings.webhook_timeout
+    return 60.0 + min(2 * MAX_ADDRESSES * settings.webhook_timeout, settings.webhook_deadline)
 
 
 def _utc(t: datetime | None) -> datetime:
@@ -427,8 +428,64 @@ def _ssl_context(settings) -> ssl.SSLContext:
     return ctx
 
 
+class _DeadlineStream(httpcore.NetworkStream):
+    """A network stream whose every read and write waits at most until a fixed deadline: a
+    receiver trickling one byte at a time cannot hold a delivery past it (httpx's timeouts are
+    per network operation, so a byte every 1.5 s kept a 5 s timeout alive for 39 s)."""
+
+    def __init__(self, inner: httpcore.NetworkStream, deadline: float) -> None:
+        self._inner, self._deadline = inner, deadline
+
+    def _left(self, timeout: float | None, what: str) -> float:
+        left = self._deadline - time.monotonic()
+        if left <= 0:
+            raise (httpcore.ReadTimeout if what == "read" else httpcore.WriteTimeout)(
+                "the delivery's total deadline passed")
+        return left if timeout is None else min(timeout, left)
+
+    def read(self, max_bytes: int, timeout: float | None = None) -> bytes:
+        return self._inner.read(max_bytes, self._left(timeout, "read"))
+
+    def write(self, buffer: bytes, timeout: float | None = None) -> None:
+        self._inner.write(buffer, self._left(timeout, "write"))
+
+    def close(self) -> None:
+        self._inner.close()
+
+    def start_tls(self, ssl_context, server_hostname=None, timeout=None) -> httpcore.NetworkStream:
+        return _DeadlineStream(self._inner.start_tls(ssl_context, server_hostname, self._left(timeout, "read")),
+                               self._deadline)
+
+    def get_extra_info(self, info: str):
+        return self._inner.get_extra_info(info)
+
+
+class _DeadlineBackend(httpcore.SyncBackend):
+    def __init__(self, deadline: float) -> None:
+        self._deadline = deadline
+
+    def connect_tcp(self, host, port, timeout=None, local_address=None, socket_options=None):
+        left = self._deadline - time.monotonic()
+        if left <= 0:
+            raise httpcore.ConnectTimeout("the delivery's total deadline passed")
+        stream = super().connect_tcp(host, port, left if timeout is None else min(timeout, left),
+                                     local_address, socket_options)
+        return _DeadlineStream(stream, self._deadline)
+
+
+def _deadline_client(ssl_context: ssl.SSLContext, timeout: httpx.Timeout, deadline: float) -> httpx.Client:
+    """An httpx client whose connections end at ``deadline`` (time.monotonic) whatever the peer does."""
+    transport = httpx.HTTPTransport(verify=ssl_context, trust_env=False, retries=0)
+    pool = transport._pool                       # httpx 0.27-0.29 (pinned): the httpcore pool it wraps
+    assert isinstance(pool, httpcore.ConnectionPool) and hasattr(pool, "_network_backend")
+    pool._network_backend = _DeadlineBackend(deadline)
+    return httpx.Client(transport=transport, trust_env=False, follow_redirects=False, timeout=timeout)
+
+
 def _send(c: _Claim, settings, client: httpx.Client | None, ssl_ctx: Callable[[], ssl.SSLContext]) -> tuple[str, str | None]:
-    """One attempt: ("delivered", None), ("retry", reason) or ("failed", reason)."""
+    """One attempt: ("delivered", None), ("retry", reason) or ("failed", reason). The attempt,
+    over every address, ends ``settings.webhook_deadline`` seconds after it starts."""
+    deadline = time.monotonic() + settings.webhook_deadline
     try:
         target = _parse_target(c.url, settings)
     except Unprocessable as e:
@@ -457,12 +514,14 @@ def _send(c: _Claim, settings, client: httpx.Client | None, ssl_ctx: Callable[[]
 
     last = "no address tried"
     for addr in addrs[:MAX_ADDRESSES]:
+        if time.monotonic() >= deadline:
+            return "retry", f"no answer within the delivery's deadline of {settings.webhook_deadline:g} s ({last})"
         pinned = url if target.is_ip else url.copy_with(host=addr)
         own = None
         try:
             if client is None:
                 # a client per attempt: no pooled connection is reused under another host name
-                own = httpx.Client(verify=ssl_ctx(), trust_env=False, follow_redirects=False, timeout=timeout)
+                own = _deadline_client(ssl_ctx(), timeout, deadline)
             cl = client or own
             req = cl.build_request("POST", pinned, content=body, headers=headers, timeout=timeout, extensions=extensions)
             resp = cl.send(req, follow_redirects=False, stream=True)
@@ -474,6 +533,8 @@ def _send(c: _Claim, settings, client: httpx.Client | None, ssl_ctx: Callable[[]
             last = f"connection to {addr} port {target.port} failed: {e or type(e).__name__}"
             continue
         except httpx.TimeoutException as e:
+            if time.monotonic() >= deadline:
+                return "retry", f"no answer within the delivery's deadline of {settings.webhook_deadline:g} s"
             return "retry", f"timeout after {settings.webhook_timeout:g} s: {e or type(e).__name__}"
         except (httpx.HTTPError, OSError, ssl.SSLError) as e:
             return "retry", f"{type(e).__name__}: {e}"

@@ -437,3 +437,67 @@ def test_limit(settings, receiver):
     assert webhooks.deliver_due(settings, limit=2)["delivered"] == 2
     assert webhooks.deliver_due(settings, limit=2)["delivered"] == 1
     assert len(receiver.requests) == len(ids)
+
+
+def test_a_trickling_receiver_cannot_hold_a_delivery_past_its_deadline(make_settings):
+    """Issue 17 item 7: a receiver trickling one header byte every 1.5 s held a delivery (and the
+    reconciler) 39 s, since httpx's timeouts are per network operation. Here the bytes come every
+    0.3 s, well inside the 1 s per-operation timeout: without a total deadline the delivery would
+    complete (its 2xx line arrives after ~6 s); with a 2 s deadline it is cut off and retried."""
+    import threading
+    stop = threading.Event()
+    sent = []
+    srv = socket.socket()
+    srv.bind(("127.0.0.1", 0))
+    srv.listen(4)
+    port = srv.getsockname()[1]
+
+    def serve():
+        srv.settimeout(0.2)
+        while not stop.is_set():
+            try:
+                conn, _ = srv.accept()
+            except OSError:
+                continue
+            with conn:
+                conn.settimeout(0.2)
+                try:
+                    conn.recv(65536)
+                except OSError:
+                    pass
+                for b in b"HTTP/1.1 200 OK\r\nContent-Length: 0\r\n\r\n":
+                    if stop.wait(0.3):
+                        return
+                    try:
+                        conn.sendall(bytes([b]))
+                        sent.append(b)
+                    except OSError:
+                        break
+    t = threading.Thread(target=serve, daemon=True)
+    t.start()
+    try:
+        st = make_settings(webhook_allow_http=True, webhook_timeout=1.0, webhook_deadline=2.0)
+        migrate(st.database_url)
+        (d,) = add_job(st, f"http://127.0.0.1:{port}/hook")
+        counts = webhooks.deliver_due(st)
+        assert counts["retried"] == 1 and counts["delivered"] == 0, counts
+        r = row(st, d)
+        assert r.state == "pending" and "deadline of 2 s" in r.last_error, r.last_error
+        assert len(sent) < len(b"HTTP/1.1 200 OK\r\nContent-Length: 0\r\n\r\n")     # cut off mid-answer
+    finally:
+        stop.set()
+        t.join(5)
+        srv.close()
+
+
+def test_webhooks_are_sent_off_the_reconcilers_thread(make_settings):
+    """A delivery may take up to its deadline: it runs on its own thread, never in the round that
+    lapses leases and re-queues jobs."""
+    from worker import reconciler
+    st = make_settings()
+    migrate(st.database_url)
+    rc = reconciler.Reconciler(st, app=None)
+    assert isinstance(rc.webhooks, reconciler.WebhookSender) and rc.webhooks.name == "webhooks"
+    import inspect
+    assert "deliver_due" not in inspect.getsource(reconciler.reconcile_once)
+    assert reconciler.Reconciler(make_settings(webhook_allow_hosts=[]), app=None).webhooks is None

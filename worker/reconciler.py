@@ -5,7 +5,8 @@ Every ``reconcile_seconds`` it
 * re-queues running jobs whose lease expired (their worker died or was killed) and sends them;
 * re-sends queued jobs nobody claimed within ``requeue_after`` (the broker lost the message,
   e.g. a Redis restart without persistence), backing off exponentially per job;
-* delivers due webhooks (the outbox);
+* (on a thread of its own, :class:`WebhookSender`, so a slow receiver never delays a lease
+  lapse or a re-queue) delivers due webhooks (the outbox);
 * once an hour, applies the artefact retention.
 
 Several reconcilers (one per worker, one in ``serve``) may run at once: rows are locked
@@ -48,12 +49,6 @@ def reconcile_once(settings: Settings, app, now=None) -> dict:
     for jid in stale:
         if _send(settings, app, jid):
             counts["resent"] += 1
-    if settings.webhook_allow_hosts:
-        try:
-            from service.webhooks import deliver_due
-            counts["webhooks"] = deliver_due(settings)
-        except Exception as exc:
-            log.warning("webhook delivery round failed: %s", exc)
     return counts
 
 
@@ -93,12 +88,36 @@ def apply_retention(settings: Settings, store, now=None) -> dict:
     return {"jobs_purged": len(old), "blobs_removed": removed}
 
 
+class WebhookSender(threading.Thread):
+    """Delivers due webhooks every ``reconcile_seconds``, apart from the reconciler: a delivery may
+    take up to ``webhook_deadline`` seconds, which must never hold up lapsing leases."""
+
+    def __init__(self, settings: Settings, stop: threading.Event) -> None:
+        super().__init__(daemon=True, name="webhooks")
+        self.settings, self.stop = settings, stop
+
+    def run(self) -> None:
+        from service.webhooks import deliver_due
+        while not self.stop.is_set():
+            try:
+                deliver_due(self.settings)
+            except Exception as exc:
+                log.warning("webhook delivery round failed: %s", exc)
+            self.stop.wait(self.settings.reconcile_seconds)
+
+
 class Reconciler(threading.Thread):
     def __init__(self, settings: Settings, app, store=None) -> None:
         super().__init__(daemon=True, name="reconciler")
         self.settings, self.app, self.store = settings, app, store
         self.stop = threading.Event()
         self._last_retention = 0.0
+        self.webhooks = WebhookSender(settings, self.stop) if settings.webhook_allow_hosts else None
+
+    def start(self) -> None:
+        super().start()
+        if self.webhooks is not None:
+            self.webhooks.start()
 
     def run(self) -> None:
         while not self.stop.is_set():
