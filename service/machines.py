@@ -188,7 +188,10 @@ def _late_end(s: Session, job: Job, machine_id: str, outcome: JobState, reason: 
     before = job.layers_done
     _catch_up(job, layers_done)
     total = (job.summary or {}).get("layers")
-    info = {**(job.print_detail or {}), "layers_done": job.layers_done,
+    # the dead claim may report once: its digest is consumed here, so a replay of the same token
+    # (with more layers, or another outcome) finds no claim and is refused like any dead token
+    info = {**{k: v for k, v in (job.print_detail or {}).items() if k != "lapsed_claim"},
+            "layers_done": job.layers_done,
             "late_report": {"outcome": outcome.value, "reason": reason, "detail": detail or {}}}
     actor = f"machine:{machine_id}"
     if outcome == JobState.done:

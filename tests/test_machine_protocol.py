@@ -293,11 +293,14 @@ def test_the_lapsed_claim_may_still_report_how_far_the_robot_got(w, machines):
     j = r.json()
     assert j["state"] == "interrupted" and j["layers_done"] == 4
     assert j["print_detail"]["late_report"]["outcome"] == "interrupted"
-    r = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "interrupted", "layers_done": 3}, headers=H(w, "m3"))
-    assert r.status_code == 409 and r.json()["error"]["code"] == "progress_backwards"
-    r = c.post(f"/v1/jobs/{jid}/finish", json={**body, "outcome": "interrupted", "layers_done": 10**6},
-               headers=H(w, "m3"))
-    assert r.status_code == 422
+    assert "lapsed_claim" not in j["print_detail"]
+    # issue 17 item 6: the dead claim reports once; every replay is refused, whatever it says
+    for late in ({"outcome": "interrupted", "layers_done": 3}, {"outcome": "interrupted", "layers_done": 10},
+                 {"outcome": "interrupted", "layers_done": 50}, {"outcome": "aborted", "layers_done": 60,
+                                                                 "reason": "replayed"}):
+        r = c.post(f"/v1/jobs/{jid}/finish", json={**body, **late}, headers=H(w, "m3"))
+        assert r.status_code == 409 and r.json()["error"]["code"] == "lease_lost", (late, r.text)
+    assert c.get(f"/v1/jobs/{jid}", headers=H(w, "op")).json()["layers_done"] == 4
     assert c.post(f"/v1/jobs/{jid}/resume", json={}, headers=H(w, "op")).status_code == 200
     cl = claim(w, "m3", "ur5-c").json()
     assert cl["resume_from"] == 4
