@@ -2,7 +2,7 @@
 # (`hollowprint worker`) and the machine agent (`hollowprint agent`).
 #
 #   docker build -t hollowprint:latest .
-#   docker build --build-arg EXTRAS='[service]' -t hollowprint:latest .   # with an optional-dependency group
+#   docker build --build-arg EXTRAS='[service]' -t hollowprint:latest .   # API and workers only (default: [all])
 #
 # No secret is baked in: database, broker, store and webhook settings come from
 # HOLLOWPRINT_* environment variables at run time (see service/settings.py and
@@ -23,7 +23,8 @@ WORKDIR /src
 # dependencies first (the ranges pinned in pyproject.toml), so a source change does not
 # reinstall them
 COPY pyproject.toml README.md ./
-RUN python -c "import tomllib; print('\n'.join(tomllib.load(open('pyproject.toml', 'rb'))['project']['dependencies']))" \
+RUN python -c "import tomllib; p = tomllib.load(open('pyproject.toml', 'rb'))['project']; \
+print('\n'.join(p['dependencies'] + p['optional-dependencies']['service'] + p['optional-dependencies']['agent']))" \
         > /tmp/requirements.txt \
     && pip install -r /tmp/requirements.txt
 
@@ -31,7 +32,7 @@ COPY planner ./planner
 COPY service ./service
 COPY worker ./worker
 COPY machine_agent ./machine_agent
-ARG EXTRAS=""
+ARG EXTRAS="[all]"
 RUN pip install ".${EXTRAS}" \
     && python -c "import planner, service, worker, machine_agent" \
     && hollowprint --help > /dev/null

@@ -576,3 +576,35 @@ def test_agent_example_config_is_valid_and_keeps_its_journal_on_a_volume(service
     targets = [dst for kind, _src, dst, _ro in volume_sources(services["agent"]) if kind == "volume"]
     for path in (cfg.agent.journal, cfg.agent.work_dir):
         assert any(str(path).startswith(t.rstrip("/") + "/") for t in targets), (path, targets)
+
+
+def test_the_agent_needs_none_of_the_service_stack():
+    """Issue 17 item 10: the robot PC installed FastAPI, Celery, boto3 and matplotlib. The agent
+    (and ``hollowprint agent --help``) must import with every service dependency missing, and
+    the distribution declares the service and the agent as extras."""
+    import subprocess
+    import sys
+    import tomllib
+    blocker = """
+import sys, importlib.abc
+BLOCK = {"fastapi", "starlette", "uvicorn", "matplotlib", "celery", "sqlalchemy", "alembic", "boto3", "psycopg",
+         "redis", "prometheus_client", "pydantic_settings", "multipart", "kombu"}
+class B(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path, target=None):
+        if name.split(".")[0] in BLOCK:
+            raise ImportError("blocked: " + name)
+sys.meta_path.insert(0, B())
+import planner, planner.ur5, planner.ur5_program
+import machine_agent.agent, machine_agent.verify, machine_agent.motion, machine_agent.ur_driver
+from service.cli import main
+main(["agent", "--help"])
+"""
+    out = subprocess.run([sys.executable, "-c", blocker], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert out.returncode == 0 and "--config" in out.stdout, out.stderr[-2000:]
+    proj = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    core = " ".join(proj["dependencies"])
+    for heavy in ("fastapi", "celery", "boto3", "matplotlib", "ur-rtde"):
+        assert heavy not in core, heavy
+    extras = proj["optional-dependencies"]
+    assert any("ur-rtde" in d for d in extras["agent"]) and any("fastapi" in d for d in extras["service"])
+    assert extras["all"] == ["hollowprint[service,agent]"]
