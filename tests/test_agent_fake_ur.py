@@ -109,6 +109,7 @@ def _agent_proc(svc, tmp_path, log_name, machine="ur5-kill"):  # noqa: F811
     import sys
 
     from service_util import ROOT, Proc, fake_ur_agent_toml
+    assign_machine(svc, "machine", machine)          # the operator assigns the key its machine
     cfg = tmp_path / "agent.toml"
     cfg.write_text(fake_ur_agent_toml(svc["url"], machine, svc["keys"]["machine"], tmp_path / "journal.db",
                                       tmp_path / "work"))
