@@ -255,17 +255,7 @@ def parse_params_field(raw: str | None) -> PlanParams:
     (``[{"field", "message"}]``)."""
     if raw is None or not raw.strip():
         return PlanParams()
-    if len(raw) > MAX_PARAMS_CHARS:
-        raise Unprocessable(f"the params field is longer than {MAX_PARAMS_CHARS} characters", code="params_invalid")
-    try:
-        values = json.loads(raw, parse_constant=_no_constant, parse_float=_finite_float)
-    except json.JSONDecodeError as exc:
-        raise Unprocessable(f"the params field is not valid JSON: {exc.msg} (line {exc.lineno}, column {exc.colno})",
-                            code="params_invalid_json") from None
-    except (ValueError, RecursionError) as exc:
-        raise Unprocessable(f"the params field is not valid JSON: {exc}"[:300], code="params_invalid_json") from None
-    if not isinstance(values, dict):
-        raise Unprocessable(f"the params field must be a JSON object, not {_json_kind(values)}", code="params_invalid")
+    values = _json_object_field(raw, "params", MAX_PARAMS_CHARS)
     try:
         return PlanParams.from_mapping(values)
     except ParameterError as exc:
@@ -285,17 +275,7 @@ def parse_machine_field(raw: str | None) -> dict | None:
     from planner.machine_config import MachineConfig
     if raw is None or not raw.strip():
         return None
-    if len(raw) > MAX_MACHINE_CHARS:
-        raise Unprocessable(f"the machine field is longer than {MAX_MACHINE_CHARS} characters", code="machine_invalid")
-    try:
-        doc = json.loads(raw, parse_constant=_no_constant, parse_float=_finite_float)
-    except json.JSONDecodeError as exc:
-        raise Unprocessable(f"the machine field is not valid JSON: {exc.msg} (line {exc.lineno}, column {exc.colno})",
-                            code="machine_invalid_json") from None
-    except (ValueError, RecursionError) as exc:
-        raise Unprocessable(f"the machine field is not valid JSON: {exc}"[:300], code="machine_invalid_json") from None
-    if not isinstance(doc, dict):
-        raise Unprocessable(f"the machine field must be a JSON object, not {_json_kind(doc)}", code="machine_invalid")
+    doc = _json_object_field(raw, "machine", MAX_MACHINE_CHARS)
     try:
         MachineConfig.from_mapping(doc)
     except PlanError as exc:
@@ -303,6 +283,23 @@ def parse_machine_field(raw: str | None) -> dict | None:
     except RecursionError:
         raise Unprocessable("the machine field nests too deeply", code="machine_invalid") from None
     return doc
+
+
+def _json_object_field(raw: str, field: str, max_chars: int) -> dict:
+    """A multipart field holding a JSON object: too long or not an object → 422 ``<field>_invalid``;
+    not JSON, non-finite numbers or nesting too deep for the parser → 422 ``<field>_invalid_json``."""
+    if len(raw) > max_chars:
+        raise Unprocessable(f"the {field} field is longer than {max_chars} characters", code=f"{field}_invalid")
+    try:
+        values = json.loads(raw, parse_constant=_no_constant, parse_float=_finite_float)
+    except json.JSONDecodeError as exc:
+        raise Unprocessable(f"the {field} field is not valid JSON: {exc.msg} (line {exc.lineno}, column {exc.colno})",
+                            code=f"{field}_invalid_json") from None
+    except (ValueError, RecursionError) as exc:
+        raise Unprocessable(f"the {field} field is not valid JSON: {exc}"[:300], code=f"{field}_invalid_json") from None
+    if not isinstance(values, dict):
+        raise Unprocessable(f"the {field} field must be a JSON object, not {_json_kind(values)}", code=f"{field}_invalid")
+    return values
 
 
 def _json_kind(value: Any) -> str:
