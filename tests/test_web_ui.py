@@ -105,6 +105,7 @@ def test_upload_watch_progress_open_the_job_view_it_and_download(page, svc, tmp_
     # live progress over SSE up to 100 %, then the figures and the viewer
     expect(page.locator(".job-head .badge")).to_have_text("succeeded", timeout=240_000)
     expect(page.locator(".job-head [role=progressbar]")).to_have_attribute("aria-valuenow", "100")
+    assert "null" not in page.locator(".job-head").inner_text()     # issue 17 item 9: a literal null was shown
     expect(page.locator('[data-figure="Material saved"]')).to_contain_text("%")
     expect(page.locator('[data-figure="Estimated print time"]')).to_contain_text(re.compile(r"\d"))
     expect(page.locator('[data-figure="Filament"]')).to_contain_text(re.compile(r"\d+(\.\d+)? m · \d+(\.\d+)? g"))

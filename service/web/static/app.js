@@ -477,12 +477,13 @@ async function jobPage(id, signal) {
       actions));
   let viewerLoaded = false;
   const paint = async (j) => {
-    head.replaceChildren(h("h1", {}, j.name), stateBadge(j.state), progressBar(j.progress, "plan progress"),
+    // (replaceChildren is the DOM's: unlike h() it would write a null child as the text "null")
+    head.replaceChildren(...[h("h1", {}, j.name), stateBadge(j.state), progressBar(j.progress, "plan progress"),
       h("div", { class: "meta" }, `job ${j.id} · created ${fmtDate(j.created_at)}`,
         j.stage && !FINAL.has(j.state) ? ` · ${j.stage}` : "", j.machine_id ? ` · machine ${j.machine_id}` : "",
         j.layers_done ? ` · ${j.layers_done} layers printed` : ""),
       ACTIVE.has(j.state) || (isOp && PRINT_CANCELLABLE.has(j.state))
-        ? cancelButton(j, { id: "cancel" }, "Cancel requested") : null);
+        ? cancelButton(j, { id: "cancel" }, "Cancel requested") : null].filter(Boolean));
     errorBox.replaceChildren();
     if (j.error) errorBox.append(h("strong", {}, `${j.error.code}: `), j.error.message);
     if (j.print_detail && j.print_detail.reason && ["aborted", "interrupted"].includes(j.state)) {
