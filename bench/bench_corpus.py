@@ -7,7 +7,8 @@ default parameters in a fresh ``hollowprint plan`` process each, checks every pl
 ``../shared/tools/check_plan.py --support``, slices the same mesh with PrusaSlicer (3-axis,
 0.2 mm layers, supports at 45°, the file's orientation) in the same run, and prints a Markdown
 table: mesh, faces, genus, outcome (planned / refused with the code), layers, max tilt,
-material saved, plan seconds, checker, PrusaSlicer's support share and seconds. ``--write``
+material saved, our support's share of the filament (spec §2c), plan seconds, checker,
+PrusaSlicer's support share and seconds. ``--write``
 appends the table, with the machine, its load and the date, to ``bench/RESULTS.md``.
 """
 from __future__ import annotations
@@ -78,7 +79,8 @@ def plan(mesh: Path, out: Path, timeout: float) -> dict:
     res.update(outcome="planned", layers=rep["sequence"]["layers"], tilt=rep["sequence"]["tilt_max_deg"],
                saved=100 * rep["volumes"]["material_saved"], checker=summary,
                orientation=rep.get("orientation", {}).get("mode"),
-               noise=summary.get("overhang_noise_facets"))
+               noise=summary.get("overhang_noise_facets"),
+               support=(rep.get("support") or {}).get("filament_share_pct", 0.0))
     return res
 
 
@@ -90,8 +92,9 @@ def row(group: str, mesh: Path, r: dict, p: dict) -> str:
     planned = r["outcome"] == "planned"
     tilt = f"{r['tilt']:.1f}°" if planned else "—"
     saved = f"{r['saved']:.1f} %" if planned else "—"
+    ours = f"{r.get('support', 0.0):.2f} %" if planned else "—"
     return (f"| {group}/{mesh.name} | {r.get('faces', '—')} | {r.get('genus', '—')} | {r['outcome']} | "
-            f"{r.get('layers', '—')} | {tilt} | {saved} | {r['wall']:.1f} | {chk_s} | {ps} |")
+            f"{r.get('layers', '—')} | {tilt} | {saved} | {ours} | {r['wall']:.1f} | {chk_s} | {ps} |")
 
 
 def main() -> int:
@@ -117,11 +120,11 @@ def main() -> int:
         print(lines[-1], flush=True)
     corpus = [x for x in results if x["mesh"].startswith("corpus/")]
     ok = [x for x in corpus if x["outcome"] == "planned" and x["checker_ok"]]
-    head = ["| mesh | faces | genus | outcome | layers | max tilt | material saved | plan s | checker "
-            "| PrusaSlicer support | PrusaSlicer s |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    head = ["| mesh | faces | genus | outcome | layers | max tilt | material saved | our support | plan s | checker "
+            "| PrusaSlicer support | PrusaSlicer s |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     ver = subprocess.run(["dpkg-query", "-W", "-f=${Version}", "prusa-slicer"], capture_output=True, text=True).stdout
     title = (f"\n## {time.strftime('%Y-%m-%d')} — which parts get a plan: the corpus (issue #14)\n\n"
-             f"`python bench/bench_corpus.py --write` on {platform.node()} ({os.cpu_count()} cores, "
+             f"`python bench/bench_corpus.py {' '.join(sys.argv[1:])}` on {platform.node()} ({os.cpu_count()} cores, "
              f"{platform.platform()}), load {load0[0]:.2f} at the start, {time.time() - t0:.0f} s in all; "
              f"default parameters; PrusaSlicer {ver or 'n/a'} (0.2 mm, supports at 45°, 20 % infill).\n\n"
              f"**Corpus: {len(ok)} of {len(corpus)} plan with the checker's ok.**\n\n")
