@@ -886,8 +886,9 @@ def _check_mesh(case: MeshCase) -> str:
     params = PlanParams(**dict(case.params))
     with np.errstate(all="ignore"):
         try:
-            raw = read_mesh_bytes(case.data, case.name)
-        except (perr.UnreadableMesh, perr.EmptyMesh) as exc:
+            # the reader refuses a file declaring more than max_faces before parsing it (issue 17)
+            raw = read_mesh_bytes(case.data, case.name, max_faces=params.max_faces)
+        except (perr.UnreadableMesh, perr.EmptyMesh, perr.TooManyFaces) as exc:
             _check_message(exc, "reader")
             raw, read_code = None, exc.code
         else:

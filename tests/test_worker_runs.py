@@ -191,6 +191,8 @@ def test_webhooks_follow_the_lifecycle(env, tmp_path):
         jid = new_job(env, webhook_url=url)
         assert run_plan(s, env["store"], jid).status == "succeeded"
         reconciler.reconcile_once(s, app=_NoBroker())
+        assert not rec.requests                  # the reconciler's round sends no webhook (issue 17 item 7)
+        webhooks.deliver_due(s)                  # what its WebhookSender thread does
         got = [r.json() for r in rec.requests]
         assert [g["event"] for g in got] == ["job.queued", "job.running", "job.succeeded"]
         assert all(g["job_id"] == jid for g in got)
