@@ -327,6 +327,15 @@ def _repair(mesh: trimesh.Trimesh, repairs: list, allowed: bool) -> trimesh.Trim
     sk = key[order]
     duplicate = np.zeros(len(faces), bool)
     duplicate[order[1:]] = np.all(sk[1:] == sk[:-1], axis=1)
+    if duplicate.any():
+        # a few repeated faces are a writer's slip, repaired; a file whose faces nearly all repeat
+        # holds identical copies of one body (2,000 copies were once accepted as one part): refused
+        _, mult = np.unique(key[~degenerate], axis=0, return_counts=True)
+        if len(mult) and (mult >= 2).mean() > 0.9:
+            copies = int(np.median(mult))
+            raise errors.SeveralBodies(
+                f"the file holds {copies} identical copies of one body (every face repeats {copies} times): "
+                "submit one copy", bodies=copies, identical_copies=copies)
     drop = degenerate | duplicate
     needs = merged or drop.any()
     if needs and not allowed:

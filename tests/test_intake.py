@@ -211,3 +211,21 @@ def test_inward_normals_are_refused_not_flipped(tmp_path, open_top):
     m.invert()                                              # the same file with outward normals plans
     m.export(p)
     assert intake_file(str(p), PlanParams()).part.volume > 0
+
+
+def test_identical_copies_of_one_body_are_refused_not_merged(tmp_path):
+    """Issue 17 item 9: 2,000 identical bodies were merged into one part by the duplicate-face
+    repair. A file whose faces (nearly) all repeat holds copies: refused as several bodies,
+    while a few repeated faces are still repaired."""
+    box = trimesh.creation.box((10, 10, 10))
+    copies = trimesh.util.concatenate([box] * 50)
+    p = tmp_path / "copies.stl"
+    copies.export(p)
+    with pytest.raises(errors.SeveralBodies, match="50 identical copies"):
+        intake_file(str(p), PlanParams())
+    # one repeated face: a repair, reported
+    v, f = box.vertices, np.vstack([box.faces, box.faces[:1]])
+    q = tmp_path / "one_dup.stl"
+    trimesh.Trimesh(v, f, process=False).export(q)
+    it = intake_file(str(q), PlanParams())
+    assert any(r["repair"] == "removed_duplicate_faces" for r in it.report["repairs"])
