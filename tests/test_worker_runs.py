@@ -262,3 +262,24 @@ def test_a_forked_worker_child_never_shares_the_parents_connections():
         for k in kids:
             k.join(30)
         assert results == ["ok", "ok"]
+
+
+def test_the_time_limit_holds_inside_a_stage_that_reports_no_progress(env, monkeypatch):
+    """Issue 17 item 3: the limit was checked only at progress steps, so a long stage without
+    them ran past it (a 60 s limit let a job run 71 s). A stage that would sit silent for 30 s
+    under a 1 s limit is cut off: the job fails with time_limit and the stage never finishes."""
+    import planner.pipeline as pl
+    finished = []
+
+    def silent_previews(*a, **k):
+        time.sleep(30)                       # no progress call: only the alarm can stop it
+        finished.append(True)
+        return {}
+    monkeypatch.setattr(pl, "render_previews", silent_previews)
+    s = env["s"].model_copy(update={"plan_soft_time_limit": 1, "plan_hard_time_limit": 60})
+    jid = new_job(env)
+    out = run_plan(s, env["store"], jid)
+    assert out.status == "failed" and out.detail == "time_limit", out
+    assert not finished
+    j = get(env, jid)
+    assert j.state == "failed" and j.error_code == "time_limit"

@@ -9,9 +9,11 @@ blobs (removed by the retention sweep), never a job pointing at a missing artefa
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import shutil
+import signal
 import socket
 import threading
 import time
@@ -42,6 +44,32 @@ class Stop(Exception):
     def __init__(self, why: str) -> None:
         super().__init__(why)
         self.why = why            # "cancel", "lease_lost" or "time_limit"
+
+
+class _Deadline(BaseException):
+    """Raised by the time-limit alarm wherever the plan is (a BaseException, so no ``except
+    Exception`` inside the planner can swallow it)."""
+
+
+@contextlib.contextmanager
+def _time_limit_alarm(deadline: float):
+    """SIGALRM at ``deadline`` (time.monotonic) raising :class:`_Deadline`, so the time limit holds
+    inside stages that report no progress for long (a 60 s limit let a job run 71 s). Only in the
+    main thread of a process, where signals are delivered (Celery's pool children run tasks
+    there); elsewhere the progress checks alone enforce it."""
+    if threading.current_thread() is not threading.main_thread() or not hasattr(signal, "setitimer"):
+        yield
+        return
+
+    def on_alarm(signum, frame):
+        raise _Deadline()
+    old = signal.signal(signal.SIGALRM, on_alarm)
+    signal.setitimer(signal.ITIMER_REAL, max(deadline - time.monotonic(), 0.001))
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
 
 
 class Transient(Exception):
@@ -151,7 +179,8 @@ def run_plan(settings: Settings, store: ArtefactStore, job_id: str, *, loops_off
                                        settings.fanout_min_layers, lambda n: loops_offer(job_id, token, n), check)
         out = work / "out"
         try:
-            res = plan_file(mesh_path, out, params, progress=progress, machine=machine, loops_mapper=mapper)
+            with _time_limit_alarm(deadline):
+                res = plan_file(mesh_path, out, params, progress=progress, machine=machine, loops_mapper=mapper)
         except PlanError as exc:
             rows = _store_files(store, {"report": out / "report.json"} if (out / "report.json").exists() else {})
             with session_scope(settings.database_url) as db:
@@ -167,8 +196,8 @@ def run_plan(settings: Settings, store: ArtefactStore, job_id: str, *, loops_off
             return RunOutcome("lease_lost", "the job was taken over; results discarded")
         log.info("job %s: succeeded (%d artefacts)", job_id, len(rows))
         return RunOutcome("succeeded")
-    except Stop as stop:
-        if stop.why == "time_limit":
+    except (Stop, _Deadline) as stop:
+        if isinstance(stop, _Deadline) or stop.why == "time_limit":
             with session_scope(settings.database_url) as db:
                 jobs.finish_failure(db, job_id, token, "time_limit",
                                     f"the plan exceeded the time limit of {settings.plan_soft_time_limit} s", {}, stages)
