@@ -32,6 +32,7 @@ from shapely.geometry.base import BaseGeometry
 
 from .errors import SupportImpossible, VerificationFailed
 from .frames import plane_frame
+from .hollow import projection_affine
 from .params import PlanParams
 from .part import Part
 from .sequence import Layer
@@ -68,24 +69,6 @@ def _plane(L: Layer | None) -> tuple[np.ndarray, np.ndarray]:
     if L is None:
         return np.zeros(3), np.array([0.0, 0.0, 1.0])
     return np.asarray(L.origin, float), np.asarray(L.normal, float)
-
-
-def projection_affine(src: tuple, dst: tuple, along: np.ndarray) -> list[float]:
-    """Shapely affine ``[a, b, d, e, xoff, yoff]`` taking 2-D points of plane ``src`` (origin,
-    normal) to 2-D points of plane ``dst``, moving each along ``along`` onto ``dst``."""
-    (o1, n1), (o0, n0) = src, dst
-    u1, v1 = plane_frame(n1)
-    u0, v0 = plane_frame(n0)
-    d = np.asarray(along, float)
-
-    def image(x, y):
-        X = o1 + x * u1 + y * v1
-        X = X - (((X - o0) @ n0) / float(d @ n0)) * d
-        return np.array([(X - o0) @ u0, (X - o0) @ v0])
-
-    c, ex, ey = image(0.0, 0.0), image(1.0, 0.0), image(0.0, 1.0)
-    a, b = ex - c, ey - c
-    return [a[0], b[0], a[1], b[1], c[0], c[1]]
 
 
 def polygonal(g: BaseGeometry) -> BaseGeometry:
@@ -183,7 +166,7 @@ def plan_support(part: Part, layers: list[Layer], patches: list[Patch], over_n: 
                 f"(around {tuple(where)}): the layer planes tilt apart there, and support cannot be printed "
                 f"where they do", layer=j, reason="planes_cross", k_min=float(k.min()), k_max=float(k.max()))
         if j > 0:
-            carried = polygonal(affine_transform(s, projection_affine((o, n), (po, pn), n)))
+            carried = polygonal(affine_transform(s, projection_affine(layers[j], po, pn)))
     interface = _interface(layers, regions, sup)
     volume = 0.0
     for j, s in enumerate(sup):
@@ -219,7 +202,7 @@ def _interface(layers: list[Layer], regions: list[BaseGeometry], sup: list[BaseG
             if j + d >= len(layers):
                 break
             Lh = layers[j + d]
-            under.append(shapely.make_valid(affine_transform(regions[j + d], projection_affine(_plane(Lh), (o, n), Lh.normal))))
+            under.append(shapely.make_valid(affine_transform(regions[j + d], projection_affine(Lh, o, n))))
         hit = polygonal(s.intersection(shapely.union_all(under))) if under else Polygon()
         out.append(hit)
     return out
@@ -239,7 +222,7 @@ def verify_support(part: Part, layers: list[Layer], sp: SupportPlan, patches: li
             continue                                     # the first layer's support stands on the plate
         o, n = _plane(layers[j])
         po, pn = _plane(layers[j - 1])
-        g = shapely.make_valid(affine_transform(s, projection_affine((o, n), (po, pn), n)))
+        g = shapely.make_valid(affine_transform(s, projection_affine(layers[j], po, pn)))
         base = regions[j - 1] if sp.polygons[j - 1].is_empty else regions[j - 1].union(sp.polygons[j - 1])
         k_lo = max(layers[j].k_min, 0.0)
         loose = g.difference(base.buffer(k_lo * tan_a + 0.5 * R0)).area
