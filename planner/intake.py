@@ -23,6 +23,7 @@ from .constants import tol
 from .mesh_io import RawMesh, read_mesh, read_mesh_bytes
 from .params import PlanParams
 from .part import Part
+from .poses import stable_rests
 
 #: boundary loops shorter than this fraction of the bounding-box diagonal are holes to fill
 SMALL_HOLE_FRACTION = 0.05
@@ -456,7 +457,7 @@ def _orientation_candidates(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, p
 
     ``rotation`` given: that one. ``flat``: the largest flat face-cluster down (or the file's
     orientation when there is none). ``auto``: the largest flat face-cluster, then the other
-    stable resting faces of the convex hull (trimesh's stable poses, no noise) by the area they
+    stable resting faces of the convex hull (:func:`planner.poses.stable_rests`) by the area they
     rest on, then the file's own orientation; duplicates (same down direction) dropped. Every
     candidate carries ``screen``: the facets that overhang under a vertical build (plate
     contact and narrow patches excluded, spec §2 tolerances). Candidates whose screen is empty
@@ -465,20 +466,11 @@ def _orientation_candidates(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, p
     rot, how = _orientation(v, f, virtual, params)
     cands = [{"rotation": rot, "how": how}]
     if params.rotation is None and params.orientation == "auto":
-        mesh = trimesh.Trimesh(v, f, process=False)
         try:
             with np.errstate(all="ignore"):
-                poses, _ = trimesh.poses.compute_stable_poses(mesh, n_samples=1, sigma=0.0)
-        except Exception:            # a degenerate hull: no further candidates
-            poses = []
-        hull = []
-        for T in poses:
-            r = np.asarray(T, float)[:3, :3]
-            z = v @ r[2]
-            low = np.abs(z - z.min()) <= 1e-6 * max(float(np.ptp(z)), 1e-9) + 1e-9
-            area = float(mesh.area_faces[low[f].all(axis=1) & ~virtual].sum())
-            hull.append((area, r))
-        hull.sort(key=lambda x: -x[0])
+                hull = stable_rests(v, f, ~virtual)
+        except Exception:            # a degenerate hull (qhull refuses flat input): no further candidates
+            hull = []
         for area, r in hull[:MAX_HULL_CANDIDATES]:
             cands.append({"rotation": r, "how": {"mode": "stable_hull_face", "rest_area": area,
                                                  "down_in_file": (r.T @ [0.0, 0.0, -1.0]).round(9).tolist()}})
@@ -496,6 +488,12 @@ def _orientation_candidates(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, p
     return cands
 
 
+#: above this many downward facets the screen counts them all instead of testing each patch's
+#: width (the union of a 200k-facet patch costs ~4 s per candidate; the screen only orders the
+#: candidates, the verification decides)
+SCREEN_EXACT_MAX_FACES = 50_000
+
+
 def _screen(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, rot: np.ndarray, params: PlanParams) -> dict:
     """What overhangs when the part, rotated by ``rot``, is printed with horizontal layers:
     facets facing more than α down, off the plate by more than plate_contact, in patches wider
@@ -510,7 +508,7 @@ def _screen(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, rot: np.ndarray, 
     fids = np.flatnonzero(bad)
     z = np.tile([0.0, 0.0, 1.0], (len(fids), 1))
     wide = [pt for pt in overhang_patches(part, fids, z, np.zeros(len(fids), np.int64), params.feature_size)
-            if not pt.narrow] if len(fids) <= 200_000 else None
+            if not pt.narrow] if len(fids) <= SCREEN_EXACT_MAX_FACES else None
     if wide is None:
         return {"area_mm2": float(part.face_areas[fids].sum()), "patches": None}
     return {"area_mm2": round(float(sum(part.face_areas[pt.faces].sum() for pt in wide)), 6), "patches": len(wide)}

@@ -37,6 +37,8 @@ def create_app(settings: Settings | None = None, celery_app=None) -> FastAPI:
     @asynccontextmanager
     async def lifespan(app: FastAPI):
         migrate(settings.database_url)
+        import anyio.to_thread
+        anyio.to_thread.current_default_thread_limiter().total_tokens = settings.api_threads
         # The planner's libraries (numpy, scipy, shapely, trimesh) leave ~10^6 long-lived
         # objects in this process; a full collection over them stalls every request for
         # 90-170 ms (measured). Freezing them out of the collector after start-up and

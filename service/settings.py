@@ -47,6 +47,15 @@ class Settings(BaseSettings):
                                                              "(revocation takes effect within this time)")
     sse_poll_seconds: float = Field(0.5, gt=0)
     # --- quotas (per API key; admins are exempt; 0 turns a limit off) ---------------------
+    api_threads: int = Field(40, ge=16, le=1000, description="request threads of the API process")
+    intake_processes: int = Field(2, ge=0, le=64, description="child processes checking uploaded meshes "
+                                  "(0: in the request thread, for one local user only)")
+    intake_queue: int = Field(16, ge=1, description="uploads checked or waiting at once (503 intake_busy beyond); "
+                              "at most api_threads - 8, so machine and status requests always find a thread")
+    intake_memory_mb: int = Field(6144, ge=0, description="address-space cap of an intake child (0: none)")
+    intake_recycle_mb: int = Field(512, gt=0, description="an intake child whose peak memory passed this is replaced")
+    intake_max_tasks: int = Field(200, ge=1, description="meshes an intake child checks before it is replaced")
+    intake_timeout: float = Field(300.0, gt=0, description="s: an upload check that takes longer is refused")
     submit_per_minute: int = Field(60, ge=0, description="submissions per key in any 60 s (429 beyond)")
     max_active_jobs: int = Field(50, ge=0, description="queued and running jobs per key (429 beyond)")
     max_job_layers: int = Field(20000, ge=1, description="the largest max_layers a submission may ask for")
@@ -105,6 +114,9 @@ class Settings(BaseSettings):
             raise ValueError("plan_hard_time_limit must exceed plan_soft_time_limit")
         if self.visibility_timeout <= self.plan_hard_time_limit:
             raise ValueError("visibility_timeout must exceed plan_hard_time_limit (else a long plan is redelivered)")
+        if self.intake_queue > self.api_threads - 8:
+            raise ValueError(f"intake_queue ({self.intake_queue}) must leave 8 of the api_threads "
+                             f"({self.api_threads}) to machine and status requests")
         if not self.auth and not is_loopback(self.host):
             raise ValueError(f"auth may be disabled only when bound to loopback, not {self.host!r}")
         if self.webhook_allow_hosts and not self.webhook_secret:

@@ -196,6 +196,8 @@ def check_mesh_upload(data: bytes, filename: str | None, params: PlanParams) -> 
         if not exc.user_error:
             raise
         raise Unprocessable(exc.message, code=exc.code, **_details(exc.details, display, fmt)) from None
+    except MemoryError:             # the intake child's address-space cap: service.intake_pool answers it
+        raise
     except Exception as exc:        # a parser bug or an input it chokes on: the file's fault for the user
         log.exception("unexpected error checking the upload %r (%s, %d bytes)", display, fmt, len(data))
         raise Unprocessable(f"cannot read the file as {fmt.upper()} ({type(exc).__name__})",

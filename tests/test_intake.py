@@ -229,3 +229,52 @@ def test_identical_copies_of_one_body_are_refused_not_merged(tmp_path):
     trimesh.Trimesh(v, f, process=False).export(q)
     it = intake_file(str(q), PlanParams())
     assert any(r["repair"] == "removed_duplicate_faces" for r in it.report["repairs"])
+
+
+def _trimesh_poses(mesh: trimesh.Trimesh) -> dict[tuple, float]:
+    """The oracle: trimesh's own stable poses (topple graph) and the area each rests on."""
+    v, f = np.asarray(mesh.vertices), np.asarray(mesh.faces)
+    poses, _ = trimesh.poses.compute_stable_poses(mesh, n_samples=1, sigma=0.0)
+    out = {}
+    for T in poses:
+        r = np.asarray(T)[:3, :3]
+        z = v @ r[2]
+        low = np.abs(z - z.min()) <= 1e-6 * max(float(np.ptp(z)), 1e-9) + 1e-9
+        out[tuple(np.round(-r[2], 3) + 0.0)] = float(mesh.area_faces[low[f].all(axis=1)].sum())
+    return out
+
+
+@pytest.mark.parametrize("make", [
+    lambda: trimesh.creation.box([30, 20, 10]),
+    lambda: trimesh.creation.cylinder(radius=8, height=30, sections=24),
+    lambda: trimesh.creation.icosphere(subdivisions=2, radius=10),
+    lambda: trimesh.boolean.union([trimesh.creation.box([40, 10, 10]),
+                                   trimesh.creation.box([10, 10, 30], transform=trimesh.transformations.translation_matrix([15, 0, 10]))],
+                                  engine="manifold"),
+    lambda: tapered_column(),
+], ids=["box", "cylinder", "sphere", "L_block", "tapered"])
+def test_stable_rests_agree_with_trimeshs_topple_graph(make):
+    from planner.poses import stable_rests
+    mesh = make()
+    ours = stable_rests(np.asarray(mesh.vertices), np.asarray(mesh.faces), np.ones(len(mesh.faces), bool))
+    theirs = _trimesh_poses(mesh)
+    got = {tuple(np.round(-r[2], 3) + 0.0): a for a, r in ours}
+    assert got.keys() == theirs.keys()
+    assert all(abs(got[k] - theirs[k]) <= 1e-6 * max(1.0, theirs[k]) for k in got)
+    assert [a for a, _ in ours] == sorted((a for a, _ in ours), reverse=True)
+    for _, r in ours:
+        assert np.allclose(r @ r.T, np.eye(3)) and np.linalg.det(r) > 0
+
+
+def test_auto_orientation_of_a_fine_round_part_does_not_walk_trimeshs_topple_graph(monkeypatch):
+    """An 82k-face sphere has thousands of resting triangles; trimesh's compute_stable_poses
+    copied the hull once per pose (more than ten minutes of upload check). The intake no
+    longer calls it."""
+    def refuse(*a, **k):
+        raise AssertionError("compute_stable_poses called")
+    monkeypatch.setattr(trimesh.poses, "compute_stable_poses", refuse)
+    m = trimesh.creation.icosphere(subdivisions=6, radius=20)
+    m.apply_translation([30, 30, 20])
+    it = intake_bytes(_stl(m), "sphere.stl", PlanParams())
+    assert it.report["faces"] == 81920
+    assert len(it.candidates) >= 2

@@ -15,9 +15,10 @@ from sqlalchemy.exc import IntegrityError
 
 from .. import jobs as crud
 from ..access import job_visible
-from ..auth import require
+from ..auth import Principal, require
 from ..db import fetch_one, session_scope
 from ..errors import NotFound, PayloadTooLarge, Unprocessable
+from ..intake_pool import IntakePool, intake_pool
 from ..models import Artefact, Job, JobEvent, JobState, Role, utcnow
 from ..schemas import (
     ArtefactPublic,
@@ -30,8 +31,8 @@ from ..schemas import (
     ReleaseRequest,
     TransitionPublic,
 )
-from ..uploads import check_mesh_upload, parse_machine_field, parse_params_field
-from .deps import Caller, Ctx
+from ..uploads import parse_machine_field, parse_params_field
+from .deps import Caller, Context, Ctx
 
 router = APIRouter(prefix="/jobs", tags=["jobs"])
 
@@ -58,6 +59,8 @@ def _request_hash(mesh_sha: str, params: dict, machine: dict | None, webhook: st
              responses={200: {"model": JobDetail, "description": "an earlier submission with this Idempotency-Key"},
                         413: {"model": ErrorBody, "description": "upload over the size cap"},
                         429: {"model": ErrorBody, "description": "the key's quota is used up (Retry-After)"},
+                        503: {"model": ErrorBody, "description": "intake_busy: every upload place is taken "
+                                                                 "(Retry-After); or the database or store is down"},
                         **E, **E422},
              summary="Submit a mesh for planning")
 def submit_job(ctx: Ctx, caller: Caller, response: Response,
@@ -73,6 +76,14 @@ def submit_job(ctx: Ctx, caller: Caller, response: Response,
     request returns the first job (200); the same key with a different request is a 422.
     """
     require(caller, Role.submitter, Role.operator)
+    pool = intake_pool(ctx.settings)
+    with pool.admitted():          # at most intake_queue uploads hold a request thread (503 intake_busy beyond)
+        return _submit(ctx, caller, response, pool, file, params, machine, webhook_url, name, idempotency_key)
+
+
+def _submit(ctx: Context, caller: Principal, response: Response, pool: IntakePool, file: UploadFile,
+            params: str | None, machine: str | None, webhook_url: str | None, name: str | None,
+            idempotency_key: str | None) -> JobDetail:
     cap = ctx.settings.max_upload_bytes
     data = file.file.read(cap + 1)
     if len(data) > cap:
@@ -101,7 +112,7 @@ def submit_job(ctx: Ctx, caller: Caller, response: Response,
     if caller.role != Role.admin:                            # admins are exempt from the quota
         with session_scope(ctx.db, write=False) as s:
             crud.check_quota(s, caller.key_id, st.submit_per_minute, st.max_active_jobs)
-    up = check_mesh_upload(data, file.filename, p)
+    up = pool.check(data, file.filename, p)
     ctx.store.put_bytes(data)
     display = (name or up.filename or "mesh").strip()[:200] or "mesh"
     try:
