@@ -248,9 +248,10 @@ def _trimesh_poses(mesh: trimesh.Trimesh) -> dict[tuple, float]:
     lambda: trimesh.creation.box([30, 20, 10]),
     lambda: trimesh.creation.cylinder(radius=8, height=30, sections=24),
     lambda: trimesh.creation.icosphere(subdivisions=2, radius=10),
-    lambda: trimesh.boolean.union([trimesh.creation.box([40, 10, 10]),
-                                   trimesh.creation.box([10, 10, 30], transform=trimesh.transformations.translation_matrix([15, 0, 10]))],
-                                  engine="manifold"),
+    lambda: trimesh.boolean.union(
+        [trimesh.creation.box([40, 10, 10]),
+         trimesh.creation.box([10, 10, 30], transform=trimesh.transformations.translation_matrix([15, 0, 10]))],
+        engine="manifold"),
     lambda: tapered_column(),
 ], ids=["box", "cylinder", "sphere", "L_block", "tapered"])
 def test_stable_rests_agree_with_trimeshs_topple_graph(make):
