@@ -49,7 +49,7 @@ def create_app(settings: Settings | None = None, celery_app=None) -> FastAPI:
         yield
 
     app = FastAPI(title="hollowprint", version=API_VERSION, description=DESCRIPTION, lifespan=lifespan,
-                  docs_url="/docs", redoc_url=None)
+                  docs_url=None, redoc_url=None)   # /docs: service.web (offline)
     from .api.deps import Context
     app.state.ctx = Context(settings=settings, store=open_store(settings),
                             keys=KeyChecker(settings.database_url, settings.key_cache_seconds), celery=celery_app)

@@ -383,3 +383,25 @@ def test_no_request_leaves_the_loopback(svc):
     assert "http://" not in html and "https://" not in html
     for f in (ROOT / "service" / "web" / "static").glob("*.js"):
         assert "https://" not in f.read_text().replace("https://threejs.org", ""), f
+
+
+def test_the_api_docs_work_offline_under_a_content_security_policy(page, svc):
+    """Issue 17 item 9: /docs loaded Swagger UI from a CDN with no CSP. Now it is vendored, the
+    page runs no inline script, and every request it makes stays on this origin."""
+    import httpx
+    r = httpx.get(svc["url"] + "/docs")
+    csp = r.headers["content-security-policy"]
+    assert "script-src 'self';" in csp and "cdn" not in r.text and "https://" not in r.text
+    origins = set()
+    page.on("request", lambda q: origins.add(q.url.split("/")[2]))
+    violations = []
+    page.on("console", lambda m: violations.append(m.text) if "Content Security Policy" in m.text else None)
+    page.goto(svc["url"] + "/docs")
+    expect(page.locator(".swagger-ui .info .title")).to_contain_text("hollowprint")
+    expect(page.locator(".opblock-summary-path", has_text="/v1/jobs").first).to_be_visible()
+    page.locator(".opblock-summary-path", has_text="/v1/jobs").first.click()      # highlighted examples
+    expect(page.locator(".opblock-body .responses-wrapper").first).to_be_visible()
+    expect(page.locator(".opblock-body .highlight-code").first).to_be_visible()
+    assert origins == {svc["url"].split("/")[2]}, origins
+    assert not violations, violations
+    assert not page.errors, page.errors

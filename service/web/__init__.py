@@ -1,5 +1,6 @@
 """The web UI, served by the service itself: ``/ui/`` (one page, hash routes) and its static
-files under ``/ui/static/`` (three.js vendored from npm: works offline, no build step).
+files under ``/ui/static/`` (three.js vendored from npm: works offline, no build step), and
+the API docs at ``/docs`` (Swagger UI, vendored the same way).
 
 The API key is kept in the browser's ``sessionStorage`` and sent as ``Authorization:
 Bearer`` on every request (Server-Sent Events are read with ``fetch`` for that reason, not
@@ -33,6 +34,20 @@ def _page() -> tuple[str, str]:
     csp = (f"default-src 'self'; script-src {script_src}; style-src 'self'; img-src 'self' data: blob:; "
            "connect-src 'self'; object-src 'none'; base-uri 'none'; frame-ancestors 'none'; form-action 'self'")
     return html, csp
+
+
+#: /docs: Swagger UI from the vendored files; scripts and styles from this origin only, no inline
+#: script (docs.js starts it). The browser test expands an operation with highlighted examples
+#: and sees no CSP violation.
+DOCS_CSP = ("default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
+            "connect-src 'self'; object-src 'none'; base-uri 'none'; frame-ancestors 'none'; form-action 'none'")
+
+
+@router.get("/docs", response_class=HTMLResponse)
+def api_docs() -> HTMLResponse:
+    return HTMLResponse((HERE / "docs.html").read_text(encoding="utf-8"),
+                        headers={"Content-Security-Policy": DOCS_CSP, "Cache-Control": "no-cache",
+                                 "X-Content-Type-Options": "nosniff", "Referrer-Policy": "no-referrer"})
 
 
 @router.get("/")
