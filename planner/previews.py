@@ -317,14 +317,16 @@ def render_layer_stack(layers_doc: dict, path: Path, size_px=(900, 700), dpi: in
             _placeholder(ax, "no layers" if not layers else "no contours")
     else:
         origins = np.array([L.origin for L in layers])
+        lims = _stack_limits(segs, origins)
         for ax, (c, name) in zip(axes, ((0, "x"), (1, "y"))):
             lc = LineCollection([s[:, [c, 2]] for s in segs], array=np.asarray(tilts), cmap=cmap, norm=norm,
                                 linewidths=0.6)
             ax.add_collection(lc)
             ax.plot(origins[:, c], origins[:, 2], color="k", lw=0.8, alpha=0.7, label="layer origins")
             ax.axhline(0.0, color="0.5", lw=1.0)
-            ax.autoscale_view()
-            ax.set_aspect("equal", adjustable="datalim")
+            ax.set_xlim(*lims[c])
+            ax.set_ylim(*lims[2])
+            ax.set_aspect("equal", adjustable="box")       # the panels' widths follow the data, no limit is cut
             ax.set_xlabel(f"{name} (mm)")
             ax.set_title(f"{name.upper()}–Z view")
             ax.grid(True, lw=0.3, alpha=0.5)
@@ -335,6 +337,16 @@ def render_layer_stack(layers_doc: dict, path: Path, size_px=(900, 700), dpi: in
     sub = "" if len(drawn) == len(layers) else f", {len(drawn)} drawn"
     fig.suptitle(f"layer stack: {len(layers)} layers{sub}, max tilt {tmax:.1f}°")
     return _save(fig, path, dpi)
+
+
+def _stack_limits(segs: list[np.ndarray], origins: np.ndarray, pad: float = 0.04) -> list[tuple[float, float]]:
+    """x, y and z limits holding every contour point, every layer origin and the plate (z = 0),
+    padded by ``pad`` of the largest span (equal margins in the equal-aspect views)."""
+    pts = np.vstack(segs + [origins[:, :3]])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    lo[2], hi[2] = min(lo[2], 0.0), max(hi[2], 0.0)
+    m = pad * max(float((hi - lo).max()), 1.0)
+    return [(float(lo[i] - m), float(hi[i] + m)) for i in range(3)]
 
 
 def _mappable(cmap, norm) -> ScalarMappable:

@@ -285,3 +285,29 @@ def test_many_layers_stay_fast(tmp_path):
     paths = render_previews(doc, tmp_path)
     assert time.perf_counter() - t < 6.0                 # ≈ 1 s here; generous for loaded CI
     assert colour_fraction(rgb(paths["hollow"]), HOLLOW_COLOUR) > 0.005
+
+
+def test_the_layer_stack_holds_a_part_that_leans_far_past_its_base(hollow_doc, tmp_path, monkeypatch):
+    """Issue 17 item 9: the X–Z view cut the held part off where it leaned past the plot's
+    x-range (equal aspect adjusted the shared limits). Every contour point must lie inside."""
+    from planner import previews
+    doc = copy.deepcopy(hollow_doc)
+    for L in doc["layers"]:
+        shear = lambda p: [[x + 2.5 * z, y, z] for x, y, z in p]      # noqa: E731
+        L["origin"] = shear([L["origin"]])[0]
+        for P in L["region"]:
+            P["outer"] = shear(P["outer"])
+            P["holes"] = [shear(h) for h in P["holes"]]
+    figs = []
+    monkeypatch.setattr(previews, "_save", lambda fig, path, dpi: figs.append(fig) or path)
+    previews.render_layer_stack(doc, tmp_path / "stack.png")
+    pts = np.vstack([np.asarray(P["outer"]) for L in doc["layers"] for P in L["region"]])
+    (fig,) = figs
+    ax_x, ax_y = fig.axes[:2]
+    for ax, c in ((ax_x, 0), (ax_y, 1)):
+        lo, hi = ax.get_xlim()
+        assert lo <= pts[:, c].min() and pts[:, c].max() <= hi, (c, lo, hi, pts[:, c].min(), pts[:, c].max())
+        zlo, zhi = ax.get_ylim()
+        assert zlo <= min(0.0, pts[:, 2].min()) and pts[:, 2].max() <= zhi
+    fig.canvas.draw()                       # the limits survive drawing (aspect adjusts the boxes, not the limits)
+    assert ax_x.get_xlim()[1] >= pts[:, 0].max() and ax_x.get_ylim()[1] >= pts[:, 2].max()
