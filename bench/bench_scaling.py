@@ -12,7 +12,8 @@ watertight) and planned with the default parameters; ``--only-subdivide`` keeps 
 surface (4^k times the faces, the nearest to each target). Layer sweep: one mesh at its own
 resolution, planned with k_max scaled so that the plan has about the requested number of
 layers (k_min = k_max / 9, the default ratio). Every plan runs in a fresh ``hollowprint plan``
-process; the per-stage wall time and the stage's own peak RSS come from report.json.
+process and is checked by ``../shared/tools/check_plan.py --support``; the per-stage wall
+time and the stage's own peak RSS come from report.json.
 PrusaSlicer 2.5 slices the same STL (0.2 mm in the face sweep; the plan's mean layer height,
 floored at 0.05 mm, in the layer sweep). compas_slicer's PlanarSlicer (its own virtualenv,
 ``--compas-python``) slices the same mesh at the same layer height where it is installed.
@@ -35,6 +36,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = Path(os.environ.get("HOLLOWPRINT_SHARED", ROOT.parent / "shared"))
+CHECKER = SHARED / "tools" / "check_plan.py"
 STAGES = ("intake", "skeleton", "sequence", "verify", "hollow", "toolpath", "programs", "previews")
 
 # a child process: the parent stays small (Linux keeps a process's peak RSS across exec)
@@ -107,8 +109,15 @@ def run_plan(mesh: Path, out: Path, params: dict) -> dict:
         err = (r.stderr.strip().splitlines() or [f"exit {r.returncode}"])[-1]
         return {"error": err[:300], "wall": wall, "timings": rep.get("timings", {})}
     tp = rep.get("toolpath", {})
+    chk = subprocess.run([sys.executable, str(CHECKER), str(mesh), str(out / "layers.json"), "--support"],
+                         capture_output=True, text=True)
+    try:
+        verdict = json.loads(chk.stdout.strip().splitlines()[-1])
+    except (ValueError, IndexError):
+        verdict = {"ok": False, "violations": chk.stderr[-200:]}
     return {"wall": wall, "layers": rep["sequence"]["layers"], "timings": rep["timings"],
-            "moves": tp.get("moves"), "loops": tp.get("loops")}
+            "moves": tp.get("moves"), "loops": tp.get("loops"), "checker_ok": bool(verdict.get("ok")),
+            "support_pct": (rep.get("support") or {}).get("filament_share_pct", 0.0)}
 
 
 def run_prusa(mesh: Path, out: Path, layer_height: float) -> dict:
@@ -228,21 +237,22 @@ def versions(compas_py: str | None) -> str:
 
 def table(rows: list[dict], key: str) -> list[str]:
     head = ("| mesh | " + key + " | layers | moves | " + " | ".join(STAGES)
-            + " | plan s | peak MB (stage) | PrusaSlicer s | compas_slicer s |")
+            + " | plan s | peak MB (stage) | checker | our support | PrusaSlicer s | compas_slicer s |")
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in rows:
         p, pr, cs = r["plan"], r["prusa"], r["compas"]
         x = (f"{r['faces']} ({r.get('mode', '')})" if key == "faces"
              else f"{r['target']} (k_max {r['params']['layer_thickness_max']:g})")
         if "error" in p:
-            lines.append(f"| {r['mesh']} | {x} | failed: {p['error'][:90]} |" + " |" * (len(STAGES) + 4))
+            lines.append(f"| {r['mesh']} | {x} | failed: {p['error'][:90]} |" + " |" * (len(STAGES) + 6))
             continue
         peak = max(stage_mb(p, k) for k in p["timings"])
         cells = " | ".join(f"{stage_s(p, k):.2f}" for k in STAGES)
         prs = f"{pr['wall']:.2f}" if "wall" in pr and "error" not in pr else pr.get("error", "")[:40]
         css = f"{cs['slice']:.2f}" if "slice" in cs else cs.get("error", "")[:40]
+        chk = {True: "ok", False: "violations", None: "—"}[p.get("checker_ok")]
         lines.append(f"| {r['mesh']} | {x} | {p['layers']} | {p.get('moves')} | {cells} | {p['wall']:.1f} | "
-                     f"{peak:.0f} | {prs} | {css} |")
+                     f"{peak:.0f} | {chk} | {p.get('support_pct', 0.0):.2f} % | {prs} | {css} |")
     return lines
 
 
