@@ -32,6 +32,8 @@ from typing import Any
 
 import numpy as np
 
+from planner.ur5 import matrix_to_rotvec, rotvec_to_matrix
+
 # --------------------------------------------------------------------------- controller codes
 # UR RTDE robot_mode
 ROBOT_MODE_NO_CONTROLLER = -1
@@ -165,7 +167,7 @@ def check_pin(pin: int, n: int, what: str) -> int:
 
 def rotation_angle_between(r0, r1) -> float:
     """Angle (rad) of the rotation taking rotation vector r0 to r1."""
-    return float(np.linalg.norm(_matrix_to_rotvec(_rotvec_to_matrix(r0).T @ _rotvec_to_matrix(r1))))
+    return float(np.linalg.norm(matrix_to_rotvec(rotvec_to_matrix(r0).T @ rotvec_to_matrix(r1))))
 
 
 def run_motion_callback(callback: Callable[[], None], stop: Callable[[], None]) -> None:
@@ -179,27 +181,6 @@ def run_motion_callback(callback: Callable[[], None], stop: Callable[[], None]) 
         except DriverError:
             pass
         raise
-
-
-def _rotvec_to_matrix(r) -> np.ndarray:
-    r = np.asarray(r, dtype=np.float64)
-    th = float(np.linalg.norm(r))
-    if th < 1e-15:
-        return np.eye(3)
-    k = r / th
-    kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + math.sin(th) * kx + (1 - math.cos(th)) * kx @ kx
-
-
-def _matrix_to_rotvec(m: np.ndarray) -> np.ndarray:
-    c = max(-1.0, min(1.0, (np.trace(m) - 1.0) / 2.0))
-    th = math.acos(c)
-    if th < 1e-12:
-        return np.zeros(3)
-    if math.pi - th > 1e-6:
-        return th / (2 * math.sin(th)) * np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]])
-    w, v = np.linalg.eigh((m + m.T) / 2.0)
-    return v[:, int(np.argmax(w))] * th
 
 
 def pose_error(a, b) -> tuple[float, float]:
@@ -230,22 +211,11 @@ def quantize_like_ur_rtde(values: np.ndarray) -> np.ndarray:
     return np.asarray(flat, dtype=np.float64).reshape(np.shape(values))
 
 
-def _rotvecs_to_matrices(r: np.ndarray) -> np.ndarray:
-    """(n, 3) rotation vectors -> (n, 3, 3) matrices (Rodrigues, vectorised)."""
-    th = np.linalg.norm(r, axis=1)
-    k = np.divide(r, th[:, None], out=np.zeros_like(r), where=th[:, None] > 1e-15)
-    kx = np.zeros((len(r), 3, 3))
-    kx[:, 0, 1], kx[:, 0, 2], kx[:, 1, 2] = -k[:, 2], k[:, 1], -k[:, 0]
-    kx[:, 1, 0], kx[:, 2, 0], kx[:, 2, 1] = k[:, 2], -k[:, 1], k[:, 0]
-    return (np.eye(3)[None] + np.sin(th)[:, None, None] * kx
-            + (1.0 - np.cos(th))[:, None, None] * (kx @ kx))
-
-
 def segment_lengths(start_pose, poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Linear (m) and angular (rad) length of each segment start -> poses[0] -> poses[1] ..."""
     pts = np.vstack([np.asarray(start_pose, dtype=np.float64)[None], np.asarray(poses, dtype=np.float64)])
     lin = np.linalg.norm(np.diff(pts[:, :3], axis=0), axis=1)
-    rot = _rotvecs_to_matrices(pts[:, 3:])
+    rot = rotvec_to_matrix(pts[:, 3:])
     cos = (np.einsum("nij,nij->n", rot[:-1], rot[1:]) - 1.0) / 2.0       # trace(Ra^T Rb)
     return lin, np.arccos(np.clip(cos, -1.0, 1.0))
 

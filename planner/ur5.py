@@ -28,6 +28,7 @@ from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 #: millimetres per metre (public poses are in mm, DH arithmetic in m)
 MM_PER_M = 1000.0
@@ -47,9 +48,6 @@ TIE_TOL = 1e-12
 #: first and largest window of the speculative (vectorised) nearest-solution chain
 CHAIN_WINDOW_MIN = 8
 CHAIN_WINDOW_MAX = 8192
-#: below this angle the rotation-vector conversion uses the antisymmetric part (cos > 0 ⇔ < 90°)
-ROTVEC_SYM_COS = 0.0
-
 #: preflight defaults
 MIN_WRIST = 0.05
 MIN_ELBOW = 0.05
@@ -363,74 +361,27 @@ def ik(T, dh: Ur5Dh = UR5, q6_ref=0.0) -> tuple[np.ndarray, np.ndarray]:
 
 # --------------------------------------------------------------------------- rotations & poses
 
-def _skew(v: np.ndarray) -> np.ndarray:
-    K = np.zeros(v.shape[:-1] + (3, 3))
-    K[..., 0, 1], K[..., 0, 2] = -v[..., 2], v[..., 1]
-    K[..., 1, 0], K[..., 1, 2] = v[..., 2], -v[..., 0]
-    K[..., 2, 0], K[..., 2, 1] = -v[..., 1], v[..., 0]
-    return K
-
-
 def rotvec_to_matrix(rv) -> np.ndarray:
-    """Rotation matrices from UR axis-angle vectors.
-
-    Parameters
-    ----------
-    rv : (..., 3) float
-        Rotation vectors [rx, ry, rz] = angle (rad) * unit axis, as in UR poses.
-
-    Returns
-    -------
-    R : (..., 3, 3) float
-        Rodrigues' formula with sin(t)/t and (1 - cos t)/t^2 evaluated through ``np.sinc``,
-        exact at t = 0 and free of cancellation for small t.
-    """
+    """Rotation matrices (..., 3, 3) from UR axis-angle vectors (..., 3) (angle in rad times the
+    unit axis, as in UR poses): scipy's :class:`~scipy.spatial.transform.Rotation`."""
     rv = np.asarray(rv, dtype=np.float64)
     if rv.ndim < 1 or rv.shape[-1] != 3:
         raise ValueError(f"rotation vectors must have shape (..., 3), got {rv.shape}")
-    t = np.linalg.norm(rv, axis=-1)[..., None, None]
-    A = np.sinc(t / np.pi)                       # sin t / t
-    B = 0.5 * np.sinc(t / TWO_PI) ** 2           # (1 - cos t) / t^2 = 2 sin^2(t/2) / t^2
-    K = _skew(rv)
-    return np.eye(3) + A * K + B * (K @ K)
+    if rv.size == 0:
+        return np.zeros(rv.shape[:-1] + (3, 3))
+    return Rotation.from_rotvec(rv.reshape(-1, 3)).as_matrix().reshape(rv.shape[:-1] + (3, 3))
 
 
 def matrix_to_rotvec(R) -> np.ndarray:
-    """UR axis-angle vectors of rotation matrices.
-
-    Parameters
-    ----------
-    R : (..., 3, 3) float
-        Rotation matrices.
-
-    Returns
-    -------
-    rv : (..., 3) float
-        angle * axis with the angle in [0, pi]. Below 90 degrees the axis comes from the
-        antisymmetric part (divided by sinc, exact near 0); above, from the symmetric part
-        (R + R^T)/2 - cos(t) I = (1 - cos t) a a^T, which stays well conditioned up to and at
-        pi (at exactly pi the sign of the axis is arbitrary: both give the same rotation).
-    """
+    """UR axis-angle vectors (..., 3), angle in [0, π], of rotation matrices (..., 3, 3): scipy's
+    :class:`~scipy.spatial.transform.Rotation` (through the quaternion: well conditioned up to
+    and at π, where the axis' sign is arbitrary and both give the same rotation)."""
     R = np.asarray(R, dtype=np.float64)
     if R.ndim < 2 or R.shape[-2:] != (3, 3):
         raise ValueError(f"rotation matrices must have shape (..., 3, 3), got {R.shape}")
-    v = 0.5 * np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0],
-                        R[..., 1, 0] - R[..., 0, 1]], axis=-1)
-    c = 0.5 * (np.trace(R, axis1=-2, axis2=-1) - 1.0)
-    s = np.linalg.norm(v, axis=-1)
-    t = np.arctan2(s, c)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        rv_small = v / np.sinc(t / np.pi)[..., None]
-    S = 0.5 * (R + np.swapaxes(R, -1, -2)) - c[..., None, None] * np.eye(3)
-    diag = np.diagonal(S, axis1=-2, axis2=-1)
-    j = np.argmax(diag, axis=-1)
-    col = np.take_along_axis(S, j[..., None, None], axis=-1)[..., 0]
-    dj = np.take_along_axis(diag, j[..., None], axis=-1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        axis = col / np.sqrt(np.maximum(dj, 0.0) * (1.0 - c[..., None]))
-    axis = np.where(np.sum(axis * v, axis=-1, keepdims=True) < 0, -axis, axis)
-    rv_large = axis * t[..., None]
-    return np.where((c > ROTVEC_SYM_COS)[..., None], rv_small, rv_large)
+    if R.size == 0:
+        return np.zeros(R.shape[:-2] + (3,))
+    return Rotation.from_matrix(R.reshape(-1, 3, 3)).as_rotvec().reshape(R.shape[:-2] + (3,))
 
 
 def pose_to_matrix(p) -> np.ndarray:
