@@ -23,11 +23,10 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_support import prusa  # noqa: E402
+from bench_support import check_plan, prusa  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = Path(os.environ.get("HOLLOWPRINT_SHARED", ROOT.parent / "shared"))
-CHECKER = SHARED / "tools" / "check_plan.py"
 #: files whose coordinates are not millimetres (the mesh READMEs say so)
 UNITS = {"torus.STL": "inch"}
 
@@ -70,12 +69,7 @@ def plan(mesh: Path, out: Path, timeout: float) -> dict:
         res["outcome"] = f"refused: `{e.get('code')}`" if rc == 2 else f"internal failure (exit {rc}): `{e.get('code')}`"
         res["message"] = e.get("message", "")[:300]
         return res
-    chk = subprocess.run([sys.executable, str(CHECKER), str(mesh), str(out / "layers.json"), "--support"],
-                         capture_output=True, text=True)
-    try:
-        summary = json.loads(chk.stdout.strip().splitlines()[-1])
-    except (ValueError, IndexError):
-        summary = {"ok": False, "violations": chk.stderr[-200:]}
+    summary = check_plan(mesh, out / "layers.json")
     res.update(outcome="planned", layers=rep["sequence"]["layers"], tilt=rep["sequence"]["tilt_max_deg"],
                saved=100 * rep["volumes"]["material_saved"], checker=summary,
                orientation=rep.get("orientation", {}).get("mode"),

@@ -34,9 +34,11 @@ from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_support import check_plan  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = Path(os.environ.get("HOLLOWPRINT_SHARED", ROOT.parent / "shared"))
-CHECKER = SHARED / "tools" / "check_plan.py"
 STAGES = ("intake", "skeleton", "sequence", "verify", "hollow", "toolpath", "programs", "previews")
 
 # a child process: the parent stays small (Linux keeps a process's peak RSS across exec)
@@ -109,12 +111,7 @@ def run_plan(mesh: Path, out: Path, params: dict) -> dict:
         err = (r.stderr.strip().splitlines() or [f"exit {r.returncode}"])[-1]
         return {"error": err[:300], "wall": wall, "timings": rep.get("timings", {})}
     tp = rep.get("toolpath", {})
-    chk = subprocess.run([sys.executable, str(CHECKER), str(mesh), str(out / "layers.json"), "--support"],
-                         capture_output=True, text=True)
-    try:
-        verdict = json.loads(chk.stdout.strip().splitlines()[-1])
-    except (ValueError, IndexError):
-        verdict = {"ok": False, "violations": chk.stderr[-200:]}
+    verdict = check_plan(mesh, out / "layers.json")
     return {"wall": wall, "layers": rep["sequence"]["layers"], "timings": rep["timings"],
             "moves": tp.get("moves"), "loops": tp.get("loops"), "checker_ok": bool(verdict.get("ok")),
             "support_pct": (rep.get("support") or {}).get("filament_share_pct", 0.0)}

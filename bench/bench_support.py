@@ -26,6 +26,16 @@ SHARED = Path(os.environ.get("HOLLOWPRINT_SHARED", ROOT.parent / "shared"))
 FILAMENT_AREA = 3.14159265 * (1.75 / 2) ** 2
 
 
+def check_plan(mesh: Path, layers: Path) -> dict:
+    """``../shared/tools/check_plan.py --support`` on a plan: its JSON summary (``ok``, ...)."""
+    chk = subprocess.run([sys.executable, str(SHARED / "tools" / "check_plan.py"), str(mesh), str(layers), "--support"],
+                         capture_output=True, text=True)
+    try:
+        return json.loads(chk.stdout.strip().splitlines()[-1])
+    except (ValueError, IndexError):
+        return {"ok": False, "violations": chk.stderr[-200:]}
+
+
 def prusa(mesh: Path, out: Path, infill: int) -> dict:
     exe = shutil.which("prusa-slicer")
     if not exe:

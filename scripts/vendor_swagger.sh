@@ -12,13 +12,8 @@ set -euo pipefail
 VERSION=${1:-5.36.0}
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 DEST="$ROOT/service/web/static/vendor/swagger-ui"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP"
-TGZ=$(npm pack --silent "swagger-ui-dist@$VERSION")
-tar -xzf "$TGZ"
-mkdir -p "$DEST"
-rm -f "$DEST"/*
+source "$ROOT/scripts/_npm_pack.sh"
+npm_unpack swagger-ui-dist "$VERSION" "$DEST"
 for f in swagger-ui-bundle.js swagger-ui.css favicon-32x32.png LICENSE; do
   cp "package/$f" "$DEST/"
 done

@@ -14,13 +14,8 @@ set -euo pipefail
 VERSION=${1:-0.170.0}
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 DEST="$ROOT/service/web/static/vendor/three"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP"
-TGZ=$(npm pack --silent "three@$VERSION")
-tar -xzf "$TGZ"
-mkdir -p "$DEST"
-rm -f "$DEST"/*.js
+source "$ROOT/scripts/_npm_pack.sh"
+npm_unpack three "$VERSION" "$DEST"
 cp package/build/three.module.min.js "$DEST/"
 if [ -f package/build/three.core.min.js ]; then
   cp package/build/three.core.min.js "$DEST/"
