@@ -60,6 +60,10 @@ class Settings(BaseSettings):
     max_active_jobs: int = Field(50, ge=0, description="queued and running jobs per key (429 beyond)")
     max_job_layers: int = Field(20000, ge=1, description="the largest max_layers a submission may ask for")
     max_job_faces: int = Field(2_000_000, ge=1, description="the largest max_faces a submission may ask for")
+    min_job_search_tolerance: float = Field(1e-5, gt=0, description="mm: the finest search_tolerance a submission may "
+                                            "ask for (each halving adds a bisection step to every layer)")
+    min_job_layer_thickness: float = Field(0.01, gt=0, description="mm: the thinnest layer_thickness_min a submission "
+                                           "may ask for")
     max_job_extent: float = Field(1000.0, gt=0, description="mm: the largest build_volume extent a submission may ask for")
 
     # --- workers --------------------------------------------------------------------

@@ -432,3 +432,6 @@ def test_one_key_gets_429_before_its_100th_quick_submission(tmp_path):
         big = json.dumps({"max_layers": 50_000})
         err(submit(e, role="a", params=big), 422, "params_over_limit")
         err(submit(e, role="a", params=json.dumps({"build_volume": [5000, 10, 10]})), 422, "params_over_limit")
+        for enormous in ({"search_tolerance": 1e-300}, {"layer_thickness_min": 1e-6}, {"geodesic_threshold": 1e6}):
+            body = err(submit(e, role="a", params=json.dumps(enormous)), 422, "params_over_limit")
+            assert next(iter(enormous)) in body["error"]["message"]

@@ -106,7 +106,11 @@ def _submit(ctx: Context, caller: Principal, response: Response, pool: IntakePoo
     st = ctx.settings
     over = [f"{name} = {val} (the service allows {cap})" for name, val, cap in (
         ("max_layers", p.max_layers, st.max_job_layers), ("max_faces", p.max_faces, st.max_job_faces),
-        ("build_volume", max(p.build_volume), st.max_job_extent)) if val > cap]
+        ("build_volume", max(p.build_volume), st.max_job_extent),
+        ("geodesic_threshold", p.geodesic_threshold or 0.0, st.max_job_extent)) if val > cap]
+    over += [f"{name} = {val:g} (the service allows {floor:g} and up)" for name, val, floor in (
+        ("search_tolerance", p.search_tolerance, st.min_job_search_tolerance),
+        ("layer_thickness_min", p.k_min, st.min_job_layer_thickness)) if val < floor]
     if over:
         raise Unprocessable("parameters over this service's limits: " + "; ".join(over), code="params_over_limit")
     if caller.role != Role.admin:                            # admins are exempt from the quota
