@@ -567,6 +567,17 @@ class Run:
             r = api.call("POST", f"/v1/jobs/{j['id']}/resume", "POST /v1/jobs/{id}/resume", json={})
             entry = {"t": now(), "job": j["id"], "layers_done": j["layers_done"], "status": r.status_code,
                      "reason": (j.get("print_detail") or {}).get("reason")}
+            err = r.json().get("error", {}) if r.status_code == 409 else {}
+            if err.get("code") == "resume_layer_uncertain":
+                # the agent stopped during a layer's last motion: a person looks at the part; here
+                # the fake controller's log stands for the look (did every motion of it complete?)
+                k = int(err["details"]["uncertain_layer"])
+                complete = self.robot_completed_layer(api, j["id"], k)
+                entry.update(uncertain_layer=k, looked_complete=complete)
+                r = api.call("POST", f"/v1/jobs/{j['id']}/resume", "POST /v1/jobs/{id}/resume",
+                             json={"from_layer": k + 1 if complete else k})
+                entry["status"] = r.status_code
+                j = {**j, "layers_done": k + 1 if complete else k}
             if r.status_code == 200:
                 self.resumes.append(entry)
                 say(f"operator: resumed {j['id']} from layer {j['layers_done']} ({entry['reason']})")
@@ -577,6 +588,18 @@ class Run:
                 self.unresumable[j["id"]] = r.text[:400]
                 self.resumes.append(entry)
                 say(f"!! operator: cannot resume {j['id']}: {r.status_code} {r.text[:200]}")
+
+    def robot_completed_layer(self, api: Api, jid: str, layer: int) -> bool:
+        """Whether the fake controller executed every motion of ``layer`` of ``jid`` to the end
+        (the operator's look at the part after an uncertain stop)."""
+        arts = api.call("GET", f"/v1/jobs/{jid}", "GET /v1/jobs/{id}").json()["artefacts"]
+        art = next(a for a in arts if a["name"] == "ur5_program")
+        prog = self.world.tmp / f"inspect-{jid}-{art['filename']}"
+        prog.write_bytes(api.call("GET", art["url"], "GET /v1/jobs/{id}/artefacts/{name}").content)
+        max_speed = AgentConfig.from_file(self.world.agent_cfg_path).motion.max_speed
+        plans = {jid: job_motions(prog, max_speed)}
+        per_job, _ = match_runs(self.world.fake.log_paths, plans)
+        return completed_layers(per_job.get(jid, []), plans[jid])[layer] >= 1
 
     # -- faults
     def fault_injector(self) -> None:
@@ -897,9 +920,10 @@ def _same(a: np.ndarray, b: np.ndarray) -> bool:
     return a.shape == b.shape and np.allclose(a, b, rtol=1e-9, atol=1e-9)
 
 
-def check_fake_log(log_paths: list[Path], programs: dict[str, Path], jobs: dict[str, dict], max_speed: float) -> dict:
+def match_runs(log_paths: list[Path], plans: dict[str, list[PlannedMotion]]) -> tuple[dict, dict]:
+    """The fake's runs matched to the jobs' planned motions: ``per_job`` (a job's runs in order,
+    each with the (layer, motion, outcome) it executed) and what could not be matched."""
     runs, info = fake_runs(log_paths)
-    plans = {jid: job_motions(p, max_speed) for jid, p in programs.items()}
     starts = {jid: [i for i, m in enumerate(ms) if m.index == 0] for jid, ms in plans.items()}
     unmatched, ambiguous, diverged = [], [], []
     per_job: dict[str, list[dict]] = collections.defaultdict(list)     # runs of a job, in order
@@ -935,19 +959,33 @@ def check_fake_log(log_paths: list[Path], programs: dict[str, Path], jobs: dict[
         ms = plans[jid]
         executed = [(ms[s + k].layer, ms[s + k].index, run.motions[k]["outcome"]) for k in range(len(run.motions))]
         per_job[jid].append({"run": ri, "start_layer": ms[s].layer, "executed": executed})
+    return per_job, {**info, "runs": len(runs), "unmatched": unmatched, "ambiguous": ambiguous, "diverged": diverged}
+
+
+def completed_layers(jruns: list[dict], ms: list[PlannedMotion]) -> collections.Counter:
+    """layer -> how many of the job's runs executed every motion of it to the end."""
+    n_in_layer = collections.Counter(m.layer for m in ms)
+    done_layers: collections.Counter = collections.Counter()
+    for jr in jruns:
+        per_layer_done = collections.Counter(layer for layer, _i, out in jr["executed"] if out == "done")
+        for layer, cnt in per_layer_done.items():
+            if cnt == n_in_layer[layer]:
+                done_layers[layer] += 1
+    return done_layers
+
+
+def check_fake_log(log_paths: list[Path], programs: dict[str, Path], jobs: dict[str, dict], max_speed: float) -> dict:
+    plans = {jid: job_motions(p, max_speed) for jid, p in programs.items()}
+    per_job, m = match_runs(log_paths, plans)
+    info = {k: v for k, v in m.items() if k not in ("runs", "unmatched", "ambiguous", "diverged")}
+    runs, unmatched, ambiguous, diverged = m["runs"], m["unmatched"], m["ambiguous"], m["diverged"]
 
     double, done_incomplete, partial_repeats, layers_executed = [], [], 0, 0
     for jid, jruns in per_job.items():
-        ms = plans[jid]
-        n_in_layer = collections.Counter(m.layer for m in ms)
-        done_layers: collections.Counter = collections.Counter()      # layer -> runs that completed all of it
+        done_layers = completed_layers(jruns, plans[jid])               # layer -> runs that completed all of it
         seen: dict[tuple[int, int], int] = {}                           # (layer, motion) -> last run index
         prev_last_layer = None
         for jr in jruns:
-            per_layer_done = collections.Counter(layer for layer, _i, out in jr["executed"] if out == "done")
-            for layer, cnt in per_layer_done.items():
-                if cnt == n_in_layer[layer]:
-                    done_layers[layer] += 1
             for layer, i, _out in jr["executed"]:
                 if (layer, i) in seen:
                     if layer == prev_last_layer:
@@ -967,7 +1005,7 @@ def check_fake_log(log_paths: list[Path], programs: dict[str, Path], jobs: dict[
                 done_incomplete.append({"job": jid, "layers": n,
                                         "not_once": {k: done_layers.get(k, 0) for k in range(n) if done_layers.get(k, 0) != 1}})
     printed_jobs = {jid for jid, j in jobs.items() if j["state"] == "done"}
-    return {"log_files": [p.name for p in log_paths], **info, "runs": len(runs),
+    return {"log_files": [p.name for p in log_paths], **info, "runs": runs,
             "runs_matched": sum(len(v) for v in per_job.values()), "runs_unmatched": unmatched,
             "runs_ambiguous": ambiguous, "divergences": diverged[:20], "double": double,
             "done_not_exactly_once": done_incomplete, "motions_repeated_in_cut_layers": partial_repeats,

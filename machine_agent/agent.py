@@ -94,10 +94,18 @@ class Agent:
         """Report every job the journal shows cut short (the agent crashed mid-print)."""
         out = []
         for st in self.journal.unfinished():
-            reason = (f"agent restarted; layer {st.open_layer} was cut short" if st.open_layer is not None
-                      else "agent restarted")
+            extra = {}
+            if st.last_motion_sent:
+                k = st.open_layer
+                reason = (f"agent restarted during the last motion of layer {k}: the layer may be complete; "
+                          f"look at the part and resume from layer {k} to print it again or from {k + 1} to skip it")
+                extra["uncertain_layer"] = k
+            elif st.open_layer is not None:
+                reason = f"agent restarted; layer {st.open_layer} was cut short"
+            else:
+                reason = "agent restarted"
             self.journal.append(st.job_id, "interrupted", st.layers_done, token=st.token, reason=reason,
-                                open_layer=st.open_layer)
+                                open_layer=st.open_layer, **extra)
             out.append(st.job_id)
             log.warning("job %s: interrupted at layer %s (%s)", st.job_id, st.layers_done, reason)
         # every end journalled here and not yet acknowledged: the interruptions just found, and a

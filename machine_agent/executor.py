@@ -100,10 +100,16 @@ class Executor:
             for k in layers:
                 where = {"layer": k, "motion": -1}
                 self.journal.append(job_id, "layer_started", k, token=token)
-                for i, mot in enumerate(layer_motions(prog, k, m.max_speed)):
+                motions = list(layer_motions(prog, k, m.max_speed))
+                for i, mot in enumerate(motions):
                     where["motion"] = i
                     current = mot
                     self._check()
+                    if i == len(motions) - 1:
+                        # from here the layer may end complete without the journal hearing of it
+                        # (the robot finishes a sent path by itself): a crash from now on leaves
+                        # the layer uncertain, and the resume asks an operator (never repeats it)
+                        self.journal.append(job_id, "layer_started", k, token=token, last_motion=i)
                     if isinstance(mot, Travel) and len(mot.poses) == 1:
                         self.driver.move_l(mot.poses[0], min(mot.speed, m.max_speed), m.acceleration)
                     elif isinstance(mot, Travel):

@@ -1,7 +1,10 @@
 """The agent's local, append-only journal of what the robot executed (SQLite).
 
-Before a layer's first motion the agent appends ``layer_started``; after its last motion
-(extrusion stopped, at clearance) ``layer_done``. Rows can only be added: triggers refuse
+Before a layer's first motion the agent appends ``layer_started``; before its last motion a
+second ``layer_started`` with ``last_motion`` in its detail (from then on the robot may finish
+the layer by itself, since it completes a path it was sent, so a crash leaves the layer
+*uncertain*: :attr:`JobState.last_motion_sent`, and an operator decides whether it is printed
+again); after its last motion (extrusion stopped, at clearance) ``layer_done``. Rows can only be added: triggers refuse
 UPDATE and DELETE, and every append is committed with ``synchronous=FULL`` before the agent
 moves on, so after a crash or a power cut the journal says exactly which layers were
 executed and which one was cut short.
@@ -57,6 +60,9 @@ class JobState:
     token: str | None                # the claim of the latest run
     reported: bool = True            # the service acknowledged the latest run's end ('reported' after it)
     end: dict | None = None          # the latest run's end entry: kind, layer, detail
+    #: the open layer's last motion was sent to the robot: the layer may be complete (the robot
+    #: finishes a sent path on its own) or not; only someone looking at the part can tell
+    last_motion_sent: bool = False
 
 
 class Journal:
@@ -92,25 +98,27 @@ class Journal:
         done = set()
         open_layer = None
         last_kind = token = end = None
-        finished, reported = False, True
+        finished, reported, last_sent = False, True, False
         for e in self.entries(job_id):
             last_kind = e["kind"]
             if e["kind"] == "claimed":
-                token, finished, open_layer, reported, end = e["token"], False, None, True, None
+                token, finished, open_layer, reported, end, last_sent = e["token"], False, None, True, None, False
             elif e["kind"] == "reported":
                 reported = True
+            elif e["kind"] == "layer_started" and "last_motion" in e["detail"]:
+                last_sent = open_layer == e["layer"]          # the layer's last motion is being sent
             elif e["kind"] == "layer_started":
-                open_layer = e["layer"]
+                open_layer, last_sent = e["layer"], False
             elif e["kind"] == "layer_done":
                 done.add(e["layer"])
                 if open_layer == e["layer"]:
-                    open_layer = None
+                    open_layer, last_sent = None, False
             elif e["kind"] in ("finished", "aborted", "interrupted"):
                 finished, reported = True, False
                 end = {"kind": e["kind"], "layer": e["layer"], "detail": e["detail"]}
         # a resumed run starts after the last completed layer, so "one past the highest" is the end
         return JobState(job_id, max(done) + 1 if done else 0, open_layer, finished, last_kind, token,
-                        reported, end)
+                        reported, end, last_sent and open_layer is not None)
 
     def times_done(self, job_id: str) -> dict[int, int]:
         """How often each layer was completed (the tests' "exactly once" evidence)."""

@@ -277,6 +277,11 @@ def resume(s: Session, job: Job, actor: str, from_layer: int | None, target: str
         raise Conflict(f"job {job.id} is {job.state}: only an interrupted or aborted job can be resumed",
                        state=job.state)
     total = (job.summary or {}).get("layers") or 0
+    uncertain = uncertain_layer(job)
+    if from_layer is None and uncertain is not None:
+        raise Conflict(f"the robot stopped during the last motion of layer {uncertain}: that layer may be complete. "
+                       f"Look at the part, then resume with from_layer {uncertain} (print it again) or "
+                       f"{uncertain + 1} (skip it)", code="resume_layer_uncertain", uncertain_layer=uncertain)
     start = job.layers_done if from_layer is None else from_layer
     if not 0 <= start < max(total, 1):
         raise Unprocessable(f"from_layer must lie in 0..{total - 1}", code="from_layer_invalid")
@@ -287,6 +292,14 @@ def resume(s: Session, job: Job, actor: str, from_layer: int | None, target: str
     transition(s, job, JobState.released, actor, f"resume from layer {start}", resume_from=start,
                released_to=target or job.released_to, released_at=utcnow())
     return job
+
+
+def uncertain_layer(job: Job) -> int | None:
+    """The layer an agent reported as maybe complete (it restarted during the layer's last
+    motion; spec: when in doubt, a person decides), if it is the next one to print."""
+    d = job.print_detail or {}
+    k = d.get("uncertain_layer", ((d.get("late_report") or {}).get("detail") or {}).get("uncertain_layer"))
+    return k if isinstance(k, int) and not isinstance(k, bool) and k == job.layers_done else None
 
 
 def lapse_leases(s: Session, now: datetime | None = None) -> list[str]:

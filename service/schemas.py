@@ -269,6 +269,7 @@ class PrintCommand(BaseModel):
 
 class ResumeRequest(BaseModel):
     model_config = ConfigDict(extra="forbid")
-    from_layer: int | None = Field(None, ge=0, le=MAX_LAYER, description="default: the first layer not reported done")
+    from_layer: int | None = Field(None, ge=0, le=MAX_LAYER, description="default: the first layer not reported done; "
+                                   "required when the agent stopped during that layer's last motion (409 resume_layer_uncertain)")
     machine: str | None = Field(None, min_length=1, max_length=64, pattern=_ID)
     pool: str | None = Field(None, min_length=1, max_length=64, pattern=_ID)

@@ -184,6 +184,52 @@ def test_a_crash_is_reported_interrupted_and_resumes_without_repeating(svc, tmp_
     assert job(svc, jid)["state"] == "done"
 
 
+@pytest.mark.parametrize("skip", [False, True], ids=["print_it_again", "skip_it"])
+def test_a_crash_during_a_layers_last_motion_asks_an_operator_which_layer_comes_next(svc, tmp_path, skip):
+    """The robot finishes a path it was sent even when the agent dies (found by bench/chaos.py:
+    a SIGKILL between the end of layer 4's last motion and its journal record, and layer 4 was
+    printed twice). From the sending of a layer's last motion on, a crash leaves the layer
+    *uncertain*: the agent says so, the default resume is refused (409 resume_layer_uncertain),
+    and the operator, having looked at the part, names the layer; either choice then prints
+    every other layer exactly once."""
+    jid, n = planned_and_released(svc, machine="sim-9")
+    agent = make_agent(svc, tmp_path, machine="sim-9")
+    claim = agent.client.claim()
+    agent.journal.append(jid, "claimed", 0, token=claim.token)
+    for k in range(2):
+        agent.journal.append(jid, "layer_started", k, token=claim.token)
+        agent.journal.append(jid, "layer_done", k, token=claim.token)
+    agent.client.progress(jid, claim.token, 2)
+    agent.journal.append(jid, "layer_started", 2, token=claim.token)
+    agent.journal.append(jid, "layer_started", 2, token=claim.token, last_motion=7)
+    assert agent.journal.state(jid).last_motion_sent
+    agent.close()
+    agent2 = make_agent(svc, tmp_path, machine="sim-9")                 # restart: same journal
+    j = job(svc, jid)
+    assert j["state"] == "interrupted" and j["layers_done"] == 2
+    assert j["print_detail"]["uncertain_layer"] == 2 and "may be complete" in j["print_detail"]["reason"]
+    with client(svc, "operator") as c:
+        r = c.post(f"/v1/jobs/{jid}/resume", json={})
+        assert r.status_code == 409 and r.json()["error"]["code"] == "resume_layer_uncertain"
+        assert r.json()["error"]["details"]["uncertain_layer"] == 2
+        assert c.post(f"/v1/jobs/{jid}/resume", json={"from_layer": 3 if skip else 2}).status_code == 200
+    out = agent2.run_once()
+    assert out.status == "done" and out.layers_done == n
+    times = agent2.journal.times_done(jid)
+    assert times == {k: 1 for k in range(n) if not (skip and k == 2)}
+    assert job(svc, jid)["state"] == "done"
+
+
+def test_the_last_motion_of_each_layer_is_journalled_before_it_is_sent(svc, tmp_path):
+    jid, n = planned_and_released(svc, machine="sim-10")
+    agent = make_agent(svc, tmp_path, machine="sim-10")
+    assert agent.run_once().status == "done"
+    kinds = [(e["kind"], e["layer"], "last_motion" in e["detail"]) for e in agent.journal.entries(jid)
+             if e["kind"] in ("layer_started", "layer_done")]
+    assert kinds == [x for k in range(n) for x in (("layer_started", k, False), ("layer_started", k, True),
+                                                   ("layer_done", k, False))]
+
+
 def test_a_tampered_program_is_refused_before_motion(svc, tmp_path):
     jid, _n = planned_and_released(svc, machine="sim-4")
     drv = sim()
