@@ -526,7 +526,14 @@ async function jobPage(id, signal) {
       if (!machines.length) out.push(h("p", { class: "hint" }, "No machine has registered yet."));
     }
     if (["interrupted", "aborted"].includes(j.state)) {
-      const from = h("input", { id: "resume-from", type: "number", min: "0", step: "1", placeholder: String(j.layers_done) });
+      const unsure = (j.print_detail || {}).uncertain_layer;
+      const from = h("input", { id: "resume-from", type: "number", min: "0", step: "1",
+                                placeholder: Number.isInteger(unsure) ? "" : String(j.layers_done) });
+      if (Number.isInteger(unsure)) {
+        out.push(h("p", { class: "hint", id: "uncertain-layer" },
+          `The robot stopped during the last motion of layer ${unsure}: it may be complete. Look at the part, then ` +
+          `resume from layer ${unsure} to print it again or from ${unsure + 1} to skip it.`));
+      }
       out.push(h("form", { class: "inline", onsubmit: async (ev) => {
         ev.preventDefault();
         const body = from.value === "" ? {} : { from_layer: Number(from.value) };
