@@ -8,10 +8,11 @@ memory (+1.2-1.7 GB per 1.3M-face STL, never returned). Here it runs in child pr
   rest get 503 ``intake_busy`` with ``Retry-After`` at once, before their mesh is parsed), so
   uploads hold at most that many of the API's ``api_threads`` request threads: the machine
   and status routes keep the others, whatever submitters send.
-* **Isolation.** ``intake_processes`` children (started with ``spawn``, lazily, shared by every
-  app of the process) each check one mesh at a time under an address-space cap of
-  ``intake_memory_mb`` (a parse that needs more is 422 ``mesh_too_large``) and a wall limit of
-  ``intake_timeout`` seconds (422 ``mesh_intake_timeout``, the child is killed).
+* **Isolation.** ``intake_processes`` children (fresh interpreters, ``python -m
+  service.intake_pool``, started lazily and shared by every app of the process) each check
+  one mesh at a time under an address-space cap of ``intake_memory_mb`` (a parse that needs
+  more is 422 ``mesh_too_large``) and a wall limit of ``intake_timeout`` seconds (422
+  ``mesh_intake_timeout``, the child is killed).
 * **Recycling.** A child whose peak resident memory passed ``intake_recycle_mb``, or that has
   checked ``intake_max_tasks`` meshes, exits after its answer and is replaced, so a big
   upload's memory goes back to the system.
@@ -22,8 +23,10 @@ shared service): the same answers, without the isolation.
 from __future__ import annotations
 
 import logging
-import multiprocessing as mp
 import os
+import socket
+import subprocess
+import sys
 import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -34,6 +37,8 @@ from typing import Any
 from .errors import ServiceError, Unavailable, Unprocessable
 
 log = logging.getLogger("hollowprint.service.intake")
+#: the checkout (or site-packages) holding the service package: the child imports from here
+_ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 class IntakeBusy(Unavailable):
@@ -111,28 +116,47 @@ def _child_main(conn: Connection, memory_mb: int) -> None:
 # --- the parent --------------------------------------------------------------------------
 
 class _Child:
+    """One intake child: ``python -m service.intake_pool FD MEMORY_MB``, talking over a socket
+    pair (a fresh interpreter that imports only what the check needs; multiprocessing's spawn
+    would import the parent's main module again, which a script without a main guard runs)."""
+
     def __init__(self, memory_mb: int) -> None:
-        ctx = mp.get_context("spawn")
-        self.conn, theirs = ctx.Pipe()
-        self.proc = ctx.Process(target=_child_main, args=(theirs, memory_mb), name="hollowprint-intake", daemon=True)
-        self.proc.start()
+        ours, theirs = socket.socketpair()
+        env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in (_ROOT, os.environ.get("PYTHONPATH")) if p)}
+        self.proc = subprocess.Popen([sys.executable, "-m", "service.intake_pool", str(theirs.fileno()), str(memory_mb)],
+                                     pass_fds=[theirs.fileno()], stdin=subprocess.DEVNULL, env=env, cwd=_ROOT,
+                                     start_new_session=True)
         theirs.close()
+        self.conn = Connection(ours.detach())
         self.tasks = 0
+
+    @property
+    def pid(self) -> int:
+        return self.proc.pid
+
+    def alive(self) -> bool:
+        return self.proc.poll() is None
+
+    def exitcode(self, wait: float = 0.0) -> int | None:
+        try:
+            return self.proc.wait(wait) if wait else self.proc.poll()
+        except subprocess.TimeoutExpired:
+            return None
 
     def stop(self) -> None:
         try:
             self.conn.send(None)
         except (OSError, ValueError):
             pass
-        self.proc.join(2)
-        if self.proc.is_alive():
+        if self.exitcode(2) is None:
             self.proc.kill()
-            self.proc.join(2)
+            self.exitcode(2)
         self.conn.close()
 
     def kill(self) -> None:
-        self.proc.kill()                # safe on a process that already exited
-        self.proc.join(5)
+        if self.proc.poll() is None:
+            self.proc.kill()
+        self.exitcode(5)
         self.conn.close()
 
 
@@ -147,6 +171,7 @@ class IntakePool:
         self._lock = threading.Lock()
         self.started = 0           # children started so far (tests and /metrics count work with these)
         self.recycled = 0
+        self.peaks_mb: list[float] = []    # each answer's peak resident memory of its child
 
     @contextmanager
     def admitted(self) -> Iterator[None]:
@@ -185,8 +210,7 @@ class IntakePool:
             if ready:
                 return child.conn.recv()
         except (EOFError, OSError):
-            child.proc.join(2)
-            exitcode = child.proc.exitcode
+            exitcode = child.exitcode(2)
             log.warning("an intake child ended checking %r (exit %s)", payload[1], exitcode)
             if exitcode == -9:          # SIGKILL: the kernel's OOM killer (the address-space cap raises MemoryError)
                 raise Unprocessable(f"checking this mesh needs more memory than an upload may use "
@@ -200,7 +224,7 @@ class IntakePool:
         with self._lock:
             while self._idle:
                 child = self._idle.pop()
-                if child.proc.is_alive():
+                if child.alive():
                     return child
                 child.conn.close()
             self.started += 1
@@ -208,6 +232,7 @@ class IntakePool:
 
     def _give_back(self, child: _Child, answer: tuple) -> None:
         child.tasks += 1
+        self.peaks_mb.append(round(float(answer[-2]), 1))
         if answer[-2] > self.config.recycle_mb or child.tasks >= self.config.max_tasks:
             self.recycled += 1
             threading.Thread(target=child.stop, name="intake-recycle", daemon=True).start()
@@ -244,3 +269,7 @@ def _close_all() -> None:
 import atexit  # noqa: E402
 
 atexit.register(_close_all)
+
+
+if __name__ == "__main__":          # an intake child: python -m service.intake_pool FD MEMORY_MB
+    _child_main(Connection(int(sys.argv[1])), int(sys.argv[2]))

@@ -47,9 +47,9 @@ def test_the_upload_is_checked_in_a_child_process_that_is_kept(tmp_path):
         assert _submit(c, key, mesh).status_code == 201
         assert _submit(c, key, mesh).status_code == 201
         pool = intake_pool(settings)
-        assert pool.started == 1 and pool.recycled == 0          # one child served both
+        assert (pool.started, pool.recycled) == (1, 0), pool.peaks_mb       # one child served both
         (child,) = pool._idle
-        assert child.proc.is_alive() and child.proc.pid != os.getpid()
+        assert child.alive() and child.pid != os.getpid()
         bad = _submit(c, key, b"solid x\nendsolid x\n", name="x.stl")
         assert bad.status_code == 422 and bad.json()["error"]["code"] == "mesh_empty"   # the same codes as in-process
 
@@ -114,3 +114,27 @@ def test_the_queue_must_leave_threads_to_machines():
     with pytest.raises(ValueError, match="intake_queue"):
         Settings(api_threads=20, intake_queue=16)
     assert Settings(api_threads=40, intake_queue=32).intake_queue == 32
+
+
+def test_a_script_without_a_main_guard_can_check_uploads(tmp_path):
+    """The children are fresh interpreters (``python -m service.intake_pool``): nothing imports
+    the parent's main module again (multiprocessing's spawn did, so a script without a main
+    guard ran itself once per child and the check failed)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+    tiny_column(tmp_path / "t.stl")
+    script = tmp_path / "unguarded.py"
+    script.write_text(
+        "from pathlib import Path\n"
+        "from planner.params import PlanParams\n"
+        "from service.intake_pool import IntakeConfig, IntakePool\n"
+        "print('top level ran', flush=True)\n"
+        f"up = IntakePool(IntakeConfig(processes=1)).check(Path({str(tmp_path / 't.stl')!r}).read_bytes(), 't.stl', "
+        "PlanParams())\n"
+        "print('faces', up.faces, flush=True)\n")
+    root = Path(__file__).resolve().parents[1]
+    r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120, cwd=root,
+                       env={**os.environ, "PYTHONPATH": str(root)})
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert r.stdout.count("top level ran") == 1 and "faces" in r.stdout, r.stdout
