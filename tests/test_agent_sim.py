@@ -157,17 +157,24 @@ def test_a_protective_stop_aborts_at_its_layer_and_nothing_moves_after(svc, tmp_
     np.testing.assert_allclose(d["tcp_mm"], drv.tcp_pose()[:3] * 1000.0, atol=1e-3)
 
 
+def _crashed_in(agent, jid: str, layer: int, last_motion: bool = False) -> None:
+    """The journal a crashed agent leaves: claimed, layers before ``layer`` done (and reported),
+    ``layer`` started (and its last motion sent, with ``last_motion``), nothing after."""
+    claim = agent.client.claim()
+    agent.journal.append(jid, "claimed", 0, token=claim.token)
+    for k in range(layer):
+        agent.journal.append(jid, "layer_started", k, token=claim.token)
+        agent.journal.append(jid, "layer_done", k, token=claim.token)
+    agent.client.progress(jid, claim.token, layer)
+    agent.journal.append(jid, "layer_started", layer, token=claim.token)
+    if last_motion:
+        agent.journal.append(jid, "layer_started", layer, token=claim.token, last_motion=7)
+
+
 def test_a_crash_is_reported_interrupted_and_resumes_without_repeating(svc, tmp_path):
     jid, n = planned_and_released(svc, machine="sim-3")
     agent = make_agent(svc, tmp_path, machine="sim-3")
-    claim = agent.client.claim()
-    # what a crashed agent leaves behind: layers 0..2 done, layer 3 started
-    agent.journal.append(jid, "claimed", 0, token=claim.token)
-    for k in range(3):
-        agent.journal.append(jid, "layer_started", k, token=claim.token)
-        agent.journal.append(jid, "layer_done", k, token=claim.token)
-    agent.client.progress(jid, claim.token, 3)
-    agent.journal.append(jid, "layer_started", 3, token=claim.token)
+    _crashed_in(agent, jid, 3)           # what a crashed agent leaves behind: layers 0..2 done, layer 3 started
     agent.close()
     agent2 = make_agent(svc, tmp_path, machine="sim-3")                 # restart: same journal
     j = job(svc, jid)
@@ -194,14 +201,7 @@ def test_a_crash_during_a_layers_last_motion_asks_an_operator_which_layer_comes_
     every other layer exactly once."""
     jid, n = planned_and_released(svc, machine="sim-9")
     agent = make_agent(svc, tmp_path, machine="sim-9")
-    claim = agent.client.claim()
-    agent.journal.append(jid, "claimed", 0, token=claim.token)
-    for k in range(2):
-        agent.journal.append(jid, "layer_started", k, token=claim.token)
-        agent.journal.append(jid, "layer_done", k, token=claim.token)
-    agent.client.progress(jid, claim.token, 2)
-    agent.journal.append(jid, "layer_started", 2, token=claim.token)
-    agent.journal.append(jid, "layer_started", 2, token=claim.token, last_motion=7)
+    _crashed_in(agent, jid, 2, last_motion=True)
     assert agent.journal.state(jid).last_motion_sent
     agent.close()
     agent2 = make_agent(svc, tmp_path, machine="sim-9")                 # restart: same journal
