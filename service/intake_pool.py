@@ -28,6 +28,7 @@ import socket
 import subprocess
 import sys
 import threading
+from collections import deque
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass
@@ -171,7 +172,7 @@ class IntakePool:
         self._lock = threading.Lock()
         self.started = 0           # children started so far (tests and /metrics count work with these)
         self.recycled = 0
-        self.peaks_mb: list[float] = []    # each answer's peak resident memory of its child
+        self.peaks_mb: deque[float] = deque(maxlen=100)    # the latest answers' peak memory of their child
 
     @contextmanager
     def admitted(self) -> Iterator[None]:
