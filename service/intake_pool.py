@@ -85,6 +85,16 @@ def _child_main(conn: Connection, memory_mb: int) -> None:
     from .uploads import check_mesh_upload
 
     def peak_mb() -> float:
+        # VmHWM: this process image's own high-water mark. Not ru_maxrss: Linux carries that over
+        # fork and exec, so a child of a 1.4 GB parent reported 1.4 GB for a 12k-face check and
+        # was replaced after every upload (seen in a test run from a fresh clone)
+        try:
+            with open("/proc/self/status") as fh:
+                for line in fh:
+                    if line.startswith("VmHWM:"):
+                        return int(line.split()[1]) / 1024.0
+        except OSError:
+            pass
         return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
     while True:

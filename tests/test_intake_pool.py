@@ -138,3 +138,28 @@ def test_a_script_without_a_main_guard_can_check_uploads(tmp_path):
                        env={**os.environ, "PYTHONPATH": str(root)})
     assert r.returncode == 0, r.stderr[-2000:]
     assert r.stdout.count("top level ran") == 1 and "faces" in r.stdout, r.stdout
+
+
+def test_a_child_of_a_big_parent_measures_its_own_memory(tmp_path):
+    """Linux carries ru_maxrss over fork and exec: a child started by an API process of 1.4 GB
+    reported 1.4 GB and was replaced after every upload. The child measures its own peak."""
+    import subprocess
+    import sys
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    tiny_column(tmp_path / "t.stl")
+    script = ("import numpy as np\n"
+              "ballast = np.ones(100_000_000)                       # 800 MB resident in the parent\n"
+              "from pathlib import Path\n"
+              "from planner.params import PlanParams\n"
+              "from service.intake_pool import IntakeConfig, IntakePool\n"
+              "pool = IntakePool(IntakeConfig(processes=1))\n"
+              f"data = Path({str(tmp_path / 't.stl')!r}).read_bytes()\n"
+              "for _ in range(2):\n"
+              "    pool.check(data, 't.stl', PlanParams())\n"
+              "print(pool.started, pool.recycled, list(pool.peaks_mb))\n")
+    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120, cwd=root,
+                       env={**os.environ, "PYTHONPATH": str(root)})
+    assert r.returncode == 0, r.stderr[-2000:]
+    started, recycled, *_ = r.stdout.split()
+    assert (started, recycled) == ("1", "0"), r.stdout
