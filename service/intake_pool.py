@@ -74,11 +74,10 @@ def _child_main(conn: Connection, memory_mb: int) -> None:
     ``("ok", upload_fields, peak_mb, pid)`` or ``("err", status, code, message, details, peak_mb, pid)``."""
     for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ[var] = "1"          # one mesh, one thread; BLAS pools would eat the address space
+    import resource
     if memory_mb > 0:
-        import resource
         cap = memory_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
-    import resource
 
     from planner.params import PlanParams
 
@@ -180,7 +179,7 @@ class IntakePool:
         self._slots = threading.BoundedSemaphore(max(1, config.processes))
         self._idle: list[_Child] = []
         self._lock = threading.Lock()
-        self.started = 0           # children started so far (tests and /metrics count work with these)
+        self.started = 0           # children started so far (the tests count work with these)
         self.recycled = 0
         self.peaks_mb: deque[float] = deque(maxlen=100)    # the latest answers' peak memory of their child
 
