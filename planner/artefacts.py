@@ -81,13 +81,16 @@ def geometry_3d(geom, origin, normal) -> list[dict]:
 
 
 def layers_doc(intake: Intake, params: PlanParams, layers: list[Layer], materials: list | None = None,
-               regions: list | None = None, support: list | None = None) -> dict:
+               regions: list | None = None, support: list | None = None, segments: list[dict] | None = None) -> dict:
     """``materials[i]``: M(S) of layer i as a 2-D shapely geometry (None: solid, M = R);
     ``regions[i]``: R(S) as the valid 2-D geometry the hollowing used (None: the section's loops);
     ``support[i]``: the support material of layer i (2-D, spec §2c). A plan with support is written
     as schema ``hollowprint.layers/2`` (one segment on the plate, ``support_material`` on every
-    layer); one without stays ``hollowprint.layers/1``."""
+    layer); one without stays ``hollowprint.layers/1``. ``segments`` (spec §2b): the segments'
+    entries (index, parent, base, mesh file name); the plan is then /2 and every layer names its
+    segment (``Layer.extras["segment"]``)."""
     with_support = support is not None and any(g is not None and not g.is_empty for g in support)
+    v2 = with_support or bool(segments)
     part = intake.part
     out = []
     for j, L in enumerate(layers):
@@ -106,18 +109,23 @@ def layers_doc(intake: Intake, params: PlanParams, layers: list[Layer], material
             "material": material,
             "volume": round(L.volume, 6),
         })
+        if v2:
+            out[-1]["segment"] = int(L.extras.get("segment", 0))
         if with_support:
-            out[-1]["segment"] = 0
             out[-1]["support_material"] = geometry_3d(support[j], L.origin, L.normal)
     doc = {
-        "schema": SCHEMA_LAYERS_2 if with_support else SCHEMA_LAYERS,
+        "schema": SCHEMA_LAYERS_2 if v2 else SCHEMA_LAYERS,
         "units": "mm",
         "params": params.resolved().model_dump(mode="json"),
         "mesh": {"sha256": intake.sha256, "volume": round(part.volume, 6), "bounds": _r(part.bounds),
                  "transform": _r(intake.transform)},
         "layers": out,
     }
-    if with_support:
+    if segments:
+        doc["segments"] = [{"index": int(d["index"]), "parent": d["parent"],
+                            "base": {"origin": _r(d["base"]["origin"]), "normal": np.round(d["base"]["normal"], 12).tolist()},
+                            "mesh": d["mesh"], "layer_count": int(d["layer_count"])} for d in segments]
+    elif with_support:
         doc["segments"] = [{"index": 0, "parent": None, "base": {"origin": [0.0, 0.0, 0.0], "normal": [0.0, 0.0, 1.0]},
                             "mesh": SEGMENT_MESH.format(0), "note": "one segment: the whole part, from the plate (spec §2b)"}]
     return doc
@@ -143,10 +151,14 @@ def atomic_file(path: Path):
 
 
 def write_segment_mesh(path: Path, part) -> Path:
-    """A segment's sub-mesh (the part's real faces, plate frame) as binary STL, atomically."""
+    """A segment's sub-mesh (the part's real faces, or a closed trimesh; plate frame) as binary STL,
+    atomically."""
     import trimesh
-    real = ~np.asarray(part.virtual, bool)
-    m = trimesh.Trimesh(part.vertices, part.faces[real], process=False)
+    if isinstance(part, trimesh.Trimesh):
+        m = part
+    else:
+        real = ~np.asarray(part.virtual, bool)
+        m = trimesh.Trimesh(part.vertices, part.faces[real], process=False)
     with atomic_file(path) as f:
         f.write(m.export(file_type="stl"))
     return Path(path)

@@ -27,7 +27,8 @@ from .machine_config import MachineConfig
 from .params import PlanParams
 from .previews import render_previews
 from .self_check import check_toolpath, verify_hollow
-from .sequence import Layer, plan_sequence
+from .sequence import Layer, SequenceResult, plan_sequence
+from .segments import SegmentPlan, assemble, layer_to, plan_segments, verify_segments
 from .skeleton import Skeleton, extract_skeleton
 from .support import INTERFACE_LAYERS, SupportPlan, first_layer_patches, plan_support, support_paths, verify_support
 from .toolpath import LOOPS_SHARE, LayerLoops, filament_mass, plan_toolpath, print_time
@@ -133,29 +134,50 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         files["intake"] = _write(out, "intake", artefacts.intake_doc(intake))
         intake, sk, seq = _orient_and_sequence(intake, params, stage, done, say, timings)
         files["intake"] = _write(out, "intake", artefacts.intake_doc(intake))
+        segplan: SegmentPlan | None = seq.stats.pop("segment_plan", None)
         layers = seq.layers
-        sk = _normalise_t(sk, layers)
+        if segplan is None:
+            sk = _normalise_t(sk, layers)
         files["skeleton"] = _write(out, "skeleton", artefacts.skeleton_doc(sk))
 
         t = stage("verify")
-        supported = seq.stats.get("supported_layers", 0) > 0
-        check = verify_layers(intake.part, layers, params, support=supported)
-        overhang = check.pop("_overhang", None)
         sp, scheck = SupportPlan.none(len(layers)), None
-        if overhang is not None and overhang[0]:
-            say("verify", 0.5, f"support under {len(overhang[0])} overhang patches")
-            sp = plan_support(intake.part, layers, *overhang, params)
-            scheck = verify_support(intake.part, layers, sp, *overhang, params)
+        if segplan is not None:
+            seg_checks = verify_segments(segplan, params)
+        else:
+            supported = seq.stats.get("supported_layers", 0) > 0
+            check = verify_layers(intake.part, layers, params, support=supported)
+            overhang = check.pop("_overhang", None)
+            if overhang is not None and overhang[0]:
+                say("verify", 0.5, f"support under {len(overhang[0])} overhang patches")
+                sp = plan_support(intake.part, layers, *overhang, params)
+                scheck = verify_support(intake.part, layers, sp, *overhang, params)
         done("verify", t, "no violation" + (f"; support on {sp.stats['layers']} layers, "
-                                            f"{sp.stats['volume_mm3']:.1f} mm³" if sp.any else ""))
+                                            f"{sp.stats['volume_mm3']:.1f} mm³" if sp.any else "")
+             + (f" in {len(segplan.segments)} segments" if segplan is not None else ""))
 
         t = stage("hollow")
-        hol = hollow_layers(intake.part, layers, params)
-        hcheck = verify_hollow(layers, hol, params)
+        seg_meshes = None
+        if segplan is not None:
+            asm = assemble(segplan, intake.part, params, seg_checks)
+            layers, hol, hcheck, check = asm.layers, asm.hollow, asm.hcheck, asm.check
+            seq.layers = layers
+            seg_meshes = [(s.mesh, np.asarray(a["layers"], np.int64)) for s, a in zip(segplan.segments, asm.docs)]
+        else:
+            hol = hollow_layers(intake.part, layers, params)
+            hcheck = verify_hollow(layers, hol, params)
         done("hollow", t, f"{params.hollow_mode}: {100 * hcheck['hollow_volume'] / intake.part.volume:.1f} % hollow, "
                           f"floor {hol.floor_layers}, roof {hol.roof_layers} layers")
+        seg_docs = None
+        if segplan is not None:
+            seg_docs = []
+            for s, a in zip(segplan.segments, asm.docs):
+                name = artefacts.SEGMENT_MESH.format(s.index)
+                files[f"segment_{s.index}"] = artefacts.write_segment_mesh(out / name, s.mesh)
+                seg_docs.append({**a, "mesh": name})
         layers_doc = artefacts.layers_doc(intake, params, layers, [h.material for h in hol.layers],
-                                          [h.region for h in hol.layers], support=sp.polygons if sp.any else None)
+                                          [h.region for h in hol.layers], support=sp.polygons if sp.any else None,
+                                          segments=seg_docs)
         if sp.any:
             files["segment_0"] = artefacts.write_segment_mesh(out / artefacts.SEGMENT_MESH.format(0), intake.part)
         files["layers"] = _write(out, "layers", layers_doc)
@@ -180,7 +202,7 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
             files["gcode"] = out / "program.gcode"
             programs["gcode"] = write_gcode_atomic(tp, machine, params, files["gcode"])
         if "ur5" in machine.programs:
-            prog = build_ur5_program(tp, layers, intake.part, machine)
+            prog = build_ur5_program(tp, layers, intake.part, machine, segments=seg_meshes)
             files["ur5_program"] = write_ur5_program(prog, out)
             programs["ur5"] = prog.checks
         done("programs", t, ", ".join(programs) or "none")
@@ -199,7 +221,8 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         raise
 
     report = build_report(intake, sk, layers, params, seq.stats, check, timings, hol=hol, hcheck=hcheck,
-                          tp=tp, tcheck=tcheck, programs=programs, files=files, support=(sp, scheck))
+                          tp=tp, tcheck=tcheck, programs=programs, files=files, support=(sp, scheck),
+                          segments=None if segplan is None else _segments_report(segplan, seg_docs))
     files["report"] = _write(out, "report", report)
     say("artefacts", 1.0, f"written to {out}")
     return PlanResult(intake, sk, layers, hol, report, files)
@@ -213,6 +236,9 @@ LATER_EFFORT = 0.05
 #: it comes after the support-free runs failed, and tilting layers early for an overhang that
 #: support will hold anyway would tilt the planes the support has to stand on
 SUPPORT_EFFORT = 0.0
+#: spec §2b: a closed part no orientation plans as one sequence is split into segments before any
+#: support is considered
+SEGMENTS = True
 
 
 def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, timings: dict):
@@ -227,6 +253,7 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
     raised, naming the others' outcomes."""
     tried: list[dict] = []
     first_exc: PlanError | None = None
+    first_k = 0
     n = len(intake.candidates) or 1
     clock = {"skeleton": 0.0, "sequence": 0.0}
     skeletons: dict[int, tuple] = {}
@@ -254,7 +281,9 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
         tilt = max((math.degrees(math.acos(float(np.clip(L.normal[2], -1, 1)))) for L in seq.layers), default=0.0)
         sup = seq.stats.get("supported_layers", 0)
         entry.update(outcome="kept", layers=len(seq.layers), tilt_max_deg=round(tilt, 4),
-                     reason=("no orientation tried plans support-free; this one overhangs least under a vertical "
+                     reason=("no orientation tried plans as one sequence; in this one the part plans support-free "
+                             f"in {seq.stats['segments']} segments" if seq.stats.get("segments") else
+                             "no orientation tried plans support-free; this one overhangs least under a vertical "
                              f"build and plans with support under {sup} layers" if sup else
                              "the first candidate that plans" + (" (planar layers, no tilt)" if tilt < 1e-6 else "")))
         if sup:
@@ -287,7 +316,8 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
         except InfeasibleSequence as exc:
             entry.update(outcome="refused", code=exc.code, reason=exc.message, layer=exc.details.get("layer"))
             tried.append(entry)
-            first_exc = first_exc or exc
+            if first_exc is None:
+                first_exc, first_k = exc, k
             continue
         tried.append(entry)
         for j in range(k + 1, n):
@@ -297,6 +327,30 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
     if first_exc is None:
         raise TooLarge("the part fits the build volume in no orientation tried",
                        candidates=tried) from None
+    it0 = skeletons[first_k][0]
+    if SEGMENTS and not it0.part.virtual.any() and getattr(first_exc, "partial_layers", None):
+        # spec §2b: no single sequence covers the part: split it into segments, in the first candidate
+        entry = {**{key: e[key] for e in tried if e["candidate"] == first_k
+                    for key in ("candidate", "mode", "down_in_file", "overhang_area_mm2") if key in e},
+                 "segments": True}
+        t = time.perf_counter()
+        say("sequence", 0.0, "no single sequence: searching segments")
+        try:
+            segplan = plan_segments(it0.part, params, refusal=first_exc,
+                                    progress=lambda f, m: say("sequence", f, f"segments: {m}"))
+        except InfeasibleSequence as exc:
+            entry.update(outcome="refused", code=exc.code, reason="segments: " + exc.message,
+                         layer=exc.details.get("layer"))
+            tried.append(entry)
+        else:
+            tried.append(entry)
+            flat = [layer_to(L, sg.to_plate) for sg in segplan.segments for L in sg.layers]
+            seq = SequenceResult(layers=flat, stats={"segment_plan": segplan, "segments": len(segplan.segments)})
+            entry["segment_count"] = len(segplan.segments)
+            _, sk0 = skeletons[first_k]
+            return keep(first_k, entry, it0, sk0, f"{len(segplan.segments)} segments", seq)
+        finally:
+            clock["sequence"] += time.perf_counter() - t
     if params.support == "minimal":
         # spec §2c: support only where no direction is support-free, in the orientation that needs least
         refused = [e for e in tried if e["outcome"] == "refused"]
@@ -323,6 +377,19 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
     msg = first_exc.message + (f" [{len(tried)} orientations considered; {others}]" if len(tried) > 1 else "")
     err = InfeasibleSequence(msg, **first_exc.details, orientation_candidates=tried)
     raise err
+
+
+def _segments_report(segplan: SegmentPlan, docs: list[dict]) -> dict:
+    """report.json's ``segments`` (spec §2b): each segment's base, layers and volume, and the search."""
+    return {"count": len(segplan.segments),
+            "list": [{"index": d["index"], "parent": d["parent"], "layers": d["layer_count"],
+                      "first_layer": d["layers"][0], "last_layer": d["layers"][-1], "volume_mm3": d["volume"],
+                      "base": {"origin": np.round(d["base"]["origin"], 6).tolist(),
+                               "normal": np.round(d["base"]["normal"], 9).tolist()}, "mesh": d["mesh"]}
+                     for d in docs],
+            "search": segplan.stats,
+            "note": "no single support-free sequence covers the part: it is printed in segments one after "
+                    "another, each from a plane of the segment before (spec §2b)"}
 
 
 def _round_bottom(part, layers: list[Layer], params: PlanParams) -> bool:
@@ -397,7 +464,7 @@ def _support_report(sp: SupportPlan, scheck: dict | None, tp, tcheck: dict, para
 
 
 def build_report(intake, sk, layers, params, seq_stats, check, timings, *, hol, hcheck, tp, tcheck,
-                 programs, files, support=None) -> dict:
+                 programs, files, support=None, segments: dict | None = None) -> dict:
     tilt = [math.degrees(math.acos(float(np.clip(L.normal[2], -1, 1)))) for L in layers]
     kmins = [L.k_min for L in layers]
     kmaxs = [L.k_max for L in layers]
@@ -446,6 +513,7 @@ def build_report(intake, sk, layers, params, seq_stats, check, timings, *, hol, 
         "toolpath": {"moves": len(tp), **{k: v for k, v in tp.meta.items() if isinstance(v, (int, float, str))}},
         "programs": programs,
         "support": _support_report(*(support or (SupportPlan.none(len(layers)), None)), tp, tcheck, params),
+        "segments": segments or {"count": 1},
         "verification": {"sequence": check, "hollow": {k: v for k, v in hcheck.items() if k != "per_layer"},
                          "toolpath": {k: v for k, v in tcheck.items() if k != "per_layer"}},
         "timings": timings,

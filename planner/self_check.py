@@ -20,7 +20,7 @@ from .errors import ParameterError, VerificationFailed
 from .frames import plane_frame
 from .hollow import HollowResult, gamma_r, hollow_volume, inradius, overlap_ok
 from .params import PlanParams
-from .sequence import Layer
+from .sequence import Layer, base_plane
 from .toolpath import filament_length
 from .toolpath_model import Move, Toolpath, deposits
 
@@ -39,8 +39,8 @@ class NozzleTooLarge(ParameterError):
 
 
 def _planes(layers: list[Layer]):
-    prev = [(np.zeros(3), np.array([0.0, 0.0, 1.0]))] + [(L.origin, L.normal) for L in layers[:-1]]
-    return prev
+    """The plane each layer is printed on (a segment's first layer: its base, spec §2b)."""
+    return [base_plane(layers, i) for i in range(len(layers))]
 
 
 def verify_hollow(layers: list[Layer], hol: HollowResult, params: PlanParams) -> dict:
@@ -94,8 +94,20 @@ def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params:
     c = params.clearance
     O = np.array([L.origin for L in layers])
     N = np.array([L.normal for L in layers])
+    seg = [L.extras.get("segment", 0) for L in layers]
+    top_z = None
     for r in np.flatnonzero(tp.kind == Move.ROTATE):
         lo, hi = int(tp.layer[r - 1]), int(tp.layer[r])
+        if seg[lo] != seg[hi]:
+            # a change of segment (spec §2b) rotates over the top of everything printed so far
+            if top_z is None:
+                top_z = np.maximum.accumulate([max((float(p["outer"][:, 2].max()) for p in L.region_3d()),
+                                                   default=0.0) for L in layers])
+            for pt in (tp.pos[r - 1], tp.pos[r]):
+                if pt[2] < top_z[lo] + c * (1 - 1e-9):
+                    problems.append(f"move {r}: rotation between segments at z = {pt[2]:.3f} mm, less than the "
+                                    f"clearance {c:g} mm over the printed part (z = {top_z[lo]:.3f} mm)")
+            continue
         for pt in (tp.pos[r - 1], tp.pos[r]):
             h = min(float((pt - O[lo]) @ N[lo]), float((pt - O[hi]) @ N[hi]))
             if h < c * (1 - 1e-9):

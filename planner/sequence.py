@@ -90,6 +90,17 @@ class Layer:
         return [{"outer": lift(p.outer), "holes": [lift(h) for h in p.holes]} for p in self.polygons]
 
 
+def base_plane(layers: list[Layer], i: int) -> tuple[np.ndarray, np.ndarray]:
+    """The plane layer i is printed on: its segment's base for a segment's first layer, else the
+    layer before (the plate for the first layer)."""
+    base = layers[i].extras.get("base") if layers else None
+    if base is not None:
+        return np.asarray(base[0], float), np.asarray(base[1], float)
+    if i <= 0:
+        return np.zeros(3), np.array([0.0, 0.0, 1.0])
+    return layers[i - 1].origin, layers[i - 1].normal
+
+
 @dataclass
 class SequenceResult:
     layers: list[Layer]
@@ -122,7 +133,23 @@ SEARCH_BUDGET = 50_000
 
 def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                   progress: ProgressFn | None = None, effort: float = 1.0,
-                  support: bool = False, thin_first: bool = False) -> SequenceResult:
+                  support: bool = False, thin_first: bool = False,
+                  lead_ratio: float = BACKTRACK_MAX_RATIO) -> SequenceResult:
+    """The layer sequence (spec §2); see :func:`_plan_sequence`. A refusal
+    (:class:`InfeasibleSequence`) carries the layers planned before it as ``partial_layers``:
+    they are valid, and :mod:`planner.segments` cuts the part on one of them (spec §2b)."""
+    layers: list[Layer] = []
+    try:
+        return _plan_sequence(part, skeleton, params, layers, progress, effort, support, thin_first, lead_ratio)
+    except InfeasibleSequence as exc:
+        exc.partial_layers = list(layers)
+        raise
+
+
+def _plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams, layers: list[Layer],
+                   progress: ProgressFn | None = None, effort: float = 1.0,
+                   support: bool = False, thin_first: bool = False,
+                   lead_ratio: float = BACKTRACK_MAX_RATIO) -> SequenceResult:
     """The layer sequence (spec §2). ``effort`` scales SEARCH_BUDGET (the later orientation
     candidates get less: a refusal should not take minutes).
 
@@ -158,7 +185,6 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
     # P0: the plate
     plate = (np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0]), z.copy(), 0.0, 0.0)
     p0, n0, t0, V0 = plate
-    layers: list[Layer] = []
     # the overhanging facets tolerated as tessellation noise so far (spec §2 rule 2)
     ledger = OverhangLedger(part, p.feature_size)
     tolerant = [False]
@@ -439,7 +465,7 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
             spent = checks[0] >= budget
             # a bend that turns faster than the band allows can be anticipated; a ledge cannot
             if (not spent and target is not None and i > 0 and backtracks < MAX_BACKTRACKS and need > 1e-6
-                    and need <= BACKTRACK_MAX_RATIO * allow):
+                    and need <= lead_ratio * allow):
                 backtracks += 1
                 fails[i] = fails.get(i, 0) + 1
                 # the demand profile: what the facets above need, station by station, so the whole

@@ -329,6 +329,7 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
     prev_o, prev_n = np.zeros(3), np.array([0.0, 0.0, 1.0])
     here3: np.ndarray | None = None
     last_i = -1
+    top_z = 0.0                       # the highest printed point so far (plate frame)
     stats = {"loops": 0, "gap_loops": 0, "hops": 0, "layers_without_material": 0}
     if support is not None:
         stats["support_lines"] = 0
@@ -336,6 +337,8 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
     jump_support = 1.2 * w1 / params.support_density
     for i, (L, ll) in enumerate(zip(layers, loops)):
         n, o = L.normal, L.origin
+        if "base" in L.extras:                       # a segment's first layer lies on its base (spec §2b)
+            prev_o, prev_n = (np.asarray(x, float) for x in L.extras["base"])
         u, v = plane_frame(n)
         lift = lambda xy: o + xy[:, :1] * u + xy[:, 1:2] * v
         stats["loops"] += len(ll.loops)
@@ -365,9 +368,20 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
         else:
             pn, po = layers[last_i].normal, layers[last_i].origin
             d_up = max(c, (c - float((here3 - o) @ n)) / float(pn @ n))
-            b.add(here3 + d_up * pn, pn, last_i, Move.RETRACT, 0.0, vt, 0.0)
+            up = here3 + d_up * pn
+            b.add(up, pn, last_i, Move.RETRACT, 0.0, vt, 0.0)
             e_up = max(c, (c - float((first - po) @ pn)) / float(n @ pn))
-            b.add(first + e_up * n, n, i, Move.ROTATE, 0.0, vt, 0.0)
+            over = first + e_up * n
+            if L.extras.get("segment", 0) != layers[last_i].extras.get("segment", 0):
+                # a new segment (spec §2b) may start beside or under what is printed: go over the top
+                # of everything printed so far, rotate there, and come down onto its first layer
+                z_safe = max(top_z + c, up[2], over[2])
+                b.add(np.array([up[0], up[1], z_safe]), pn, last_i, Move.TRAVEL, 0.0, vt, 0.0)
+                b.add(np.array([over[0], over[1], z_safe]), n, i, Move.ROTATE, 0.0, vt, 0.0)
+                b.add(over, n, i, Move.TRAVEL, 0.0, vt, 0.0)
+                stats["segment_changes"] = stats.get("segment_changes", 0) + 1
+            else:
+                b.add(over, n, i, Move.ROTATE, 0.0, vt, 0.0)
         here = first
         for j, ring in enumerate(ordered):
             pts = lift(ring)
@@ -398,6 +412,7 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
             here = pts[-1]
         here3, last_i = here, i
         prev_o, prev_n = o, n
+        top_z = max(top_z, float(max(lift(r)[:, 2].max() for r in ordered)))
         if progress is not None and (i % 20 == 0 or i == len(layers) - 1):
             progress((i + 1) / len(layers), f"layer {i + 1}/{len(layers)}: moves")
     if here3 is not None:

@@ -101,7 +101,7 @@ def waypoint_poses(tp: Toolpath, cal: Ur5Calibration) -> tuple[np.ndarray, np.nd
 
 
 def collision_check(tp: Toolpath, layers: list[Layer], part: Part, nozzle: NozzleModel,
-                    max_samples: int = 200_000) -> dict:
+                    max_samples: int = 200_000, segments: list | None = None) -> dict:
     """Nozzle model against the plate and the part printed so far, at every print waypoint.
 
     The printed part at layer i is sampled by the mesh's vertices and face centroids and by
@@ -111,6 +111,10 @@ def collision_check(tp: Toolpath, layers: list[Layer], part: Part, nozzle: Nozzl
     distance from w across n_i is below h·tan β (cone, h ≤ cone height) or the cylinder
     radius (above the cone, within the cylinder height). The plate (z = 0) collides when
     the lowest rim of the cone or the cylinder at a waypoint dips below it.
+    With ``segments`` (spec §2b: a list of ``(mesh, layer_indices)``, each segment's closed
+    sub-mesh in the plate frame and the indices of its layers in print order), a segment's
+    samples are printed by its own planes only, so that every segment printed before (or, where
+    segments interleave, printed so far) is part of the printed part.
     Returns {"ok", "first": {layer, waypoint, what, distance} or None, ...}.
     """
     tanb = math.tan(math.radians(nozzle.cone_half_angle))
@@ -130,27 +134,41 @@ def collision_check(tp: Toolpath, layers: list[Layer], part: Part, nozzle: Nozzl
         res.update(ok=False, first={"layer": int(tp.layer[pr[j]]), "waypoint": int(pr[j]), "what": "plate",
                                     "distance": float(low[j])})
         return res
-    # samples of the part
-    real = part.real_faces
-    pts = [part.vertices, part.centroids[real]]
-    for L in layers:
-        for p in L.region_3d():
-            pts.append(p["outer"])
-    S = np.vstack(pts)
-    if len(S) > max_samples:
-        S = S[np.linspace(0, len(S) - 1, max_samples).astype(int)]
+    # samples of the part, each with the layer range whose planes print it
+    groups = []
+    if segments:
+        for mesh, idx in segments:
+            pts = [np.asarray(mesh.vertices, float), np.asarray(mesh.triangles_center, float)]
+            pts += [p["outer"] for i in idx for p in layers[i].region_3d()]
+            groups.append((np.vstack(pts), np.asarray(idx, np.int64)))
+    else:
+        real = part.real_faces
+        pts = [part.vertices, part.centroids[real]] + [p["outer"] for L in layers for p in L.region_3d()]
+        groups.append((np.vstack(pts), np.arange(len(layers))))
+    total = sum(len(g[0]) for g in groups)
+    if total > max_samples:
+        groups = [(g[np.linspace(0, len(g) - 1, max(1, len(g) * max_samples // total)).astype(int)], idx)
+                  for g, idx in groups]
+    S = np.vstack([g[0] for g in groups])
+    group = np.concatenate([np.full(len(g[0]), k, np.int64) for k, g in enumerate(groups)])
     res["samples"] = int(len(S))
     O = np.array([L.origin for L in layers])
     N = np.array([L.normal for L in layers])
-    # first layer whose plane has the sample on or below it (printed from that layer on)
+    # first layer (of the sample's own range) whose plane has the sample on or below it
     first = np.full(len(S), len(layers), dtype=np.int64)
-    block = max(1, min(256, COLLISION_BLOCK // max(len(S), 1)))   # (samples, block) temporaries stay small
-    for a in range(0, len(layers), block):
-        d = np.einsum("ij,kj->ik", S, N[a:a + block]) - np.einsum("kj,kj->k", O[a:a + block], N[a:a + block])[None]
-        below = d <= COLLISION_TOL
-        hit = below.any(axis=1)
-        sel = hit & (first == len(layers))
-        first[sel] = a + np.argmax(below[sel], axis=1)
+    start = 0
+    for Sg, idx in groups:
+        fg = np.full(len(Sg), len(layers), dtype=np.int64)
+        block = max(1, min(256, COLLISION_BLOCK // max(len(Sg), 1)))   # (samples, block) temporaries stay small
+        for a in range(0, len(idx), block):
+            ib = idx[a:a + block]
+            d = np.einsum("ij,kj->ik", Sg, N[ib]) - np.einsum("kj,kj->k", O[ib], N[ib])[None]
+            below = d <= COLLISION_TOL
+            hit = below.any(axis=1)
+            sel = hit & (fg == len(layers))
+            fg[sel] = ib[np.argmax(below[sel], axis=1)]
+        first[start:start + len(Sg)] = fg
+        start += len(Sg)
     order = np.argsort(first, kind="stable")
     counts = np.searchsorted(first[order], np.arange(len(layers) + 1))
     # the print waypoints of each layer, grouped once (not one pass over all of them per layer)
@@ -162,7 +180,8 @@ def collision_check(tp: Toolpath, layers: list[Layer], part: Part, nozzle: Nozzl
             continue
         printed = S[order[:counts[i + 1]]]
         h = (printed - L.origin) @ L.normal
-        cand = printed[(h > COLLISION_TOL) & (h <= Hc + Hz)]
+        near = (h > COLLISION_TOL) & (h <= Hc + Hz)
+        cand = printed[near]
         if len(cand) == 0:
             continue
         hc = (cand - L.origin) @ L.normal
@@ -177,11 +196,15 @@ def collision_check(tp: Toolpath, layers: list[Layer], part: Part, nozzle: Nozzl
             res.update(ok=False, first={"layer": i, "waypoint": int(w[idx[j]]), "what": "part",
                                         "distance": float(dist[j]), "height": float(hc[j]),
                                         "point": cand[j].round(3).tolist()})
+            if segments:
+                own = int(group[order[:counts[i + 1]]][near][j])
+                res["first"].update(segment=int(L.extras.get("segment", 0)), hit_segment=own)
             return res
     return res
 
 
-def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: MachineConfig) -> Ur5Program:
+def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: MachineConfig,
+                      segments: list | None = None) -> Ur5Program:
     """Waypoints, IK preflight, speed and collision checks; raises :class:`PreflightFailed`."""
     cal = cfg.ur5
     if len(tp) == 0:
@@ -203,14 +226,20 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
         raise PreflightFailed(f"UR5 preflight failed at layer {int(tp.layer[i])}: speed {tp.feed[i]:g} mm/s exceeds "
                               f"the cell's max_tcp_speed {cal.max_tcp_speed:g} mm/s", layer=int(tp.layer[i]),
                               waypoint=i, reason="speed")
-    col = collision_check(tp, layers, part, cfg.nozzle)
+    col = collision_check(tp, layers, part, cfg.nozzle, segments=segments)
     if not col["ok"]:
         f = col["first"]
         what = ("the plate" if f["what"] == "plate" else
                 f"the printed part at {f['point']} ({f['height']:.2f} mm above the layer, {f['distance']:.2f} mm "
                 f"from the nozzle axis)")
+        if f.get("hit_segment") is not None and f["hit_segment"] != f["segment"]:
+            what += (f", which segment {f['hit_segment']} printed before segment {f['segment']}: this segment "
+                     "order brings the nozzle into an earlier segment")
         raise PreflightFailed(f"collision at layer {f['layer']}, waypoint {f['waypoint']}: the nozzle model touches {what}",
-                              layer=f["layer"], waypoint=f["waypoint"], reason=f"collision_{f['what']}")
+                              layer=f["layer"], waypoint=f["waypoint"], reason=f"collision_{f['what']}",
+                              **({"point": f["point"]} if "point" in f else {}),
+                              **({"segment": f["segment"], "hit_segment": f["hit_segment"]}
+                                 if "hit_segment" in f else {}))
     meas = path.measures
     checks = {"waypoints": len(tp), "ik_ok": True, "collision": col, "max_joint_step": float(np.nanmax(path.joint_step)),
               "min_wrist": float(np.nanmin(meas["wrist"])), "min_elbow": float(np.nanmin(meas["elbow"])),
