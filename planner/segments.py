@@ -63,7 +63,9 @@ SEGMENT_CHARGE = 0.01
 #: pieces smaller than this share of the part's volume make a candidate worthless (slivers)
 MIN_PIECE_SHARE = 0.004
 #: wall-clock budget of the whole search, seconds
-SEGMENT_BUDGET_S = 900.0
+SEGMENT_BUDGET_S = 300.0
+#: a candidate must leave at most this share of the unsplit piece's overhang (best single direction)
+MIN_GAIN = 0.25
 #: search effort of each piece's sequence (a share of planner.sequence.SEARCH_BUDGET)
 PIECE_EFFORT = 1.0
 #: a piece's sequence anticipates turns of up to this many layers' tilt (the whole part's search
@@ -233,8 +235,14 @@ class SegmentSearch:
         if man is None:
             raise exc
         cands = self.candidates(part_own, man, prefix)
+        whole = self._proxy(trimesh.Trimesh(part_own.vertices, part_own.faces, process=False), _PLATE)
         self.log.append({"depth": depth, "blocked_layer": len(prefix), "candidates": len(cands),
-                         "best": [c["summary"] for c in cands[:BEAM]]})
+                         "overhang_unsplit_mm2": round(whole, 3), "best": [c["summary"] for c in cands[:BEAM]]})
+        # a cut is worth planning only when it leaves much less overhang than the piece has in its
+        # best single direction: a ceiling that faces down all around stays a ceiling in any piece
+        cands = [c for c in cands if c["summary"]["overhang_left_mm2"] <= MIN_GAIN * whole]
+        if not cands:
+            raise exc
         last = exc
         Minv = np.linalg.inv(M)
         beam, restarts = [], 0
@@ -424,6 +432,11 @@ def interleave(orders: list[list], base_o, base_n, sep) -> list:
         heads[k] += 1
         keys[k] = key(orders[k][heads[k]]) if heads[k] < len(orders[k]) else math.inf
     return out
+
+
+#: the plate as a layer (the base of a piece in its own frame)
+_PLATE = Layer(index=-1, t=0.0, origin=np.zeros(3), normal=np.array([0.0, 0.0, 1.0]), k_min=0.0, k_max=0.0,
+               volume=0.0, polygons=[])
 
 
 def _moved(mesh: trimesh.Trimesh, M: np.ndarray) -> trimesh.Trimesh:

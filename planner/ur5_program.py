@@ -217,8 +217,12 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
                                               f"{Move(int(tp.kind[i])).name.lower()} move)")
     if not path.ok:
         i = int(path.waypoint)
-        raise PreflightFailed(f"UR5 preflight failed at layer {int(tp.layer[i])}: {path.message}",
-                              layer=int(tp.layer[i]), waypoint=i, reason=path.reason,
+        seg = layers[int(tp.layer[i])].extras.get("segment") if segments else None
+        raise PreflightFailed(f"UR5 preflight failed at layer {int(tp.layer[i])}"
+                              + (f" (segment {seg})" if seg is not None else "")
+                              + f", nozzle at {tp.pos[i].round(2).tolist()} mm: {path.message}",
+                              layer=int(tp.layer[i]), waypoint=i, reason=path.reason, point=tp.pos[i].round(3).tolist(),
+                              **({"segment": int(seg)} if seg is not None else {}),
                               **({"link": path.link, "obstacle": path.what} if path.link else {}))
     fast = np.flatnonzero(tp.feed > cal.max_tcp_speed)
     if len(fast):

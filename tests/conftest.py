@@ -73,7 +73,7 @@ def run_checker(mesh: Path, layers: Path, support: bool = True) -> subprocess.Co
 #: (with plain ``--dist load`` every worker that gets one of its tests builds it again)
 WHOLE_MODULES = {"test_agent_motion", "test_agent_sim", "test_agent_verify", "test_chaos_regressions", "test_fanout",
                  "test_fuzz_regressions", "test_gcode", "test_machine_protocol", "test_plan_errors", "test_previews",
-                 "test_service_api", "test_viewer_data", "test_viewer_js", "test_web_ui", "test_webhooks"}
+                 "test_segments", "test_service_api", "test_viewer_data", "test_viewer_js", "test_web_ui", "test_webhooks"}
 #: modules that drive the fake UR controller on the fixed UR ports (an inter-process lock keeps
 #: them apart): one group, one worker, so no worker idles waiting for the other's lock
 FAKE_UR_MODULES = {"test_ur_driver", "test_agent_fake_ur"}
