@@ -95,13 +95,16 @@ class Agent:
         out = []
         for st in self.journal.unfinished():
             extra = {}
+            where = "" if st.open_segment is None else f" (segment {st.open_segment})"
+            if st.open_segment is not None:
+                extra["segment"] = st.open_segment
             if st.last_motion_sent:
                 k = st.open_layer
-                reason = (f"agent restarted during the last motion of layer {k}: the layer may be complete; "
+                reason = (f"agent restarted during the last motion of layer {k}{where}: the layer may be complete; "
                           f"look at the part and resume from layer {k} to print it again or from {k + 1} to skip it")
                 extra["uncertain_layer"] = k
             elif st.open_layer is not None:
-                reason = f"agent restarted; layer {st.open_layer} was cut short"
+                reason = f"agent restarted; layer {st.open_layer}{where} was cut short"
             else:
                 reason = "agent restarted"
             self.journal.append(st.job_id, "interrupted", st.layers_done, token=st.token, reason=reason,
@@ -190,6 +193,10 @@ class Agent:
         keeper.start()
         try:
             self.client.heartbeat("printing", jid, claim.resume_from)
+            seg = prog.segment_of(claim.resume_from)
+            if seg is not None:
+                log.info("job %s: printing from layer %s, in segment %s of %s", jid, claim.resume_from, seg,
+                         max(prog.header["layer_segments"]) + 1)
             out = ex.run(jid, token, prog, q, claim.resume_from, lift)
             if out.reason == "lease_lost":
                 # not ours any more; the service accepts this claim's late report of how far the

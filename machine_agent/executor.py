@@ -99,7 +99,9 @@ class Executor:
             self.driver.move_j(q[0], m.joint_speed, 1.0)
             for k in layers:
                 where = {"layer": k, "motion": -1}
-                self.journal.append(job_id, "layer_started", k, token=token)
+                seg = prog.segment_of(k)
+                tag = {} if seg is None else {"segment": seg}
+                self.journal.append(job_id, "layer_started", k, token=token, **tag)
                 motions = list(layer_motions(prog, k, m.max_speed))
                 for i, mot in enumerate(motions):
                     where["motion"] = i
@@ -109,7 +111,7 @@ class Executor:
                         # from here the layer may end complete without the journal hearing of it
                         # (the robot finishes a sent path by itself): a crash from now on leaves
                         # the layer uncertain, and the resume asks an operator (never repeats it)
-                        self.journal.append(job_id, "layer_started", k, token=token, last_motion=i)
+                        self.journal.append(job_id, "layer_started", k, token=token, last_motion=i, **tag)
                     if isinstance(mot, Travel) and len(mot.poses) == 1:
                         self.driver.move_l(mot.poses[0], min(mot.speed, m.max_speed), m.acceleration)
                     elif isinstance(mot, Travel):
@@ -124,7 +126,7 @@ class Executor:
                                               on_end=self.extruder.stop)
                 self.journal.append(job_id, "layer_done", k, token=token)
                 done = k + 1
-                self.controls.command(self.progress(done, {"layer": k}))
+                self.controls.command(self.progress(done, {"layer": k, **tag}))
                 self._pause_point(done)
             self.journal.append(job_id, "finished", done, token=token)
             return Outcome("done", done)

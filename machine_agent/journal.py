@@ -63,6 +63,8 @@ class JobState:
     #: the open layer's last motion was sent to the robot: the layer may be complete (the robot
     #: finishes a sent path on its own) or not; only someone looking at the part can tell
     last_motion_sent: bool = False
+    #: the segment (spec §2b) of the open layer, as journalled; None for a one-segment plan
+    open_segment: int | None = None
 
 
 class Journal:
@@ -96,7 +98,7 @@ class Journal:
 
     def state(self, job_id: str) -> JobState:
         done = set()
-        open_layer = None
+        open_layer = open_segment = None
         last_kind = token = end = None
         finished, reported, last_sent = False, True, False
         for e in self.entries(job_id):
@@ -109,6 +111,7 @@ class Journal:
                 last_sent = open_layer == e["layer"]          # the layer's last motion is being sent
             elif e["kind"] == "layer_started":
                 open_layer, last_sent = e["layer"], False
+                open_segment = e["detail"].get("segment")
             elif e["kind"] == "layer_done":
                 done.add(e["layer"])
                 if open_layer == e["layer"]:
@@ -118,7 +121,8 @@ class Journal:
                 end = {"kind": e["kind"], "layer": e["layer"], "detail": e["detail"]}
         # a resumed run starts after the last completed layer, so "one past the highest" is the end
         return JobState(job_id, max(done) + 1 if done else 0, open_layer, finished, last_kind, token,
-                        reported, end, last_sent and open_layer is not None)
+                        reported, end, last_sent and open_layer is not None,
+                        open_segment if open_layer is not None else None)
 
     def times_done(self, job_id: str) -> dict[int, int]:
         """How often each layer was completed (the tests' "exactly once" evidence)."""

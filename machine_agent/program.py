@@ -42,6 +42,11 @@ class UrProgram:
     def layers(self) -> np.ndarray:
         return np.unique(self.layer)
 
+    def segment_of(self, k: int) -> int | None:
+        """The segment (spec §2b) layer ``k`` belongs to; None for a one-segment plan."""
+        segs = self.header.get("layer_segments")
+        return int(segs[k]) if segs is not None and 0 <= k < len(segs) else None
+
     def layer_slice(self, k: int) -> slice:
         """The waypoints of layer ``k`` (contiguous: checked on load)."""
         idx = np.flatnonzero(self.layer == k)
@@ -100,4 +105,9 @@ def _validate(header: dict, cols: dict) -> UrProgram:
         raise ProgramRejected("program layers are not in ascending order")
     if np.any(e[~deposits(kind)] > 0):
         raise ProgramRejected("program extrudes on a non-printing move")
+    segs = header.get("layer_segments")
+    if segs is not None:
+        if (not isinstance(segs, list) or len(segs) <= int(layer.max())
+                or not all(isinstance(x, int) and not isinstance(x, bool) and x >= 0 for x in segs)):
+            raise ProgramRejected("layer_segments must list a non-negative segment index for every layer")
     return UrProgram(tcp, q, speed, e, rate, kind, layer, header)

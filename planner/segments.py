@@ -42,13 +42,14 @@ import shapely
 import trimesh
 from scipy.spatial.transform import Rotation
 
-from .errors import InfeasibleSequence
+from .errors import InfeasibleSequence, PlanError
 from .frames import plane_frame
 from .params import PlanParams
 from .part import Part
 from .section import PolygonWithHoles
 from .sequence import Layer, plan_sequence
 from .skeleton import Skeleton, extract_skeleton
+from .verify import verify_layers
 
 #: layers this far (mm, along the blocked layer's normal) below the blocked one are cut candidates
 CUT_DEPTHS_MM = (0.0, 1.5, 4.0, 8.0, 14.0)
@@ -249,6 +250,14 @@ class SegmentSearch:
         for c in cands:
             single = len(c["pieces"]) == 1 and c["summary"]["separator"] is None
             if single and (depth > 0 and restarts >= RESTARTS_PER_LEVEL or depth >= 2):
+                continue
+            # the segment below the cut is the refused sequence's first layers on the cut sub-mesh:
+            # a cut plane that crosses an overhang the sequence had not reached yet clips off facets
+            # that its last layer would deposit; such a cut is no candidate (planner.verify decides)
+            try:
+                verify_layers(part_of(c["below"]), prefix[:c["j"] + 1], self.params)
+            except PlanError:
+                c["summary"]["refused"] = "the segment below the cut fails its own check"
                 continue
             restarts += single
             beam.append(c)
@@ -486,7 +495,6 @@ class AssembledPlan:
 
 def verify_segments(sp: SegmentPlan, params: PlanParams) -> list[dict]:
     """Each segment's own check (planner.verify) on its closed sub-mesh, from its base (spec §2b)."""
-    from .verify import verify_layers
     return [verify_layers(s.part, s.layers, params) for s in sp.segments]
 
 

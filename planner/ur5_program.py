@@ -62,6 +62,8 @@ class Ur5Program:
     toolpath: Toolpath
     calibration: Ur5Calibration
     checks: dict
+    #: spec §2b: the segment of each layer (index = layer), None for a one-segment plan
+    layer_segments: list[int] | None = None
 
 
 def contact_frames(tp: Toolpath) -> np.ndarray:
@@ -249,7 +251,9 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
               "min_wrist": float(np.nanmin(meas["wrist"])), "min_elbow": float(np.nanmin(meas["elbow"])),
               "min_shoulder_mm": float(np.nanmin(meas["shoulder"])), "max_speed": float(tp.feed.max()),
               "arm": path.report(tp.layer)}
-    return Ur5Program(tcp=tcp, flange=flange, q=path.q, toolpath=tp, calibration=cal, checks=checks)
+    segs = [int(L.extras.get("segment", 0)) for L in layers] if segments else None
+    return Ur5Program(tcp=tcp, flange=flange, q=path.q, toolpath=tp, calibration=cal, checks=checks,
+                      layer_segments=segs)
 
 
 #: the viewer gets every waypoint's joints up to this many waypoints (else evenly spaced ones)
@@ -306,6 +310,8 @@ def write_ur5_program(prog: Ur5Program, out_dir: Path) -> Path:
             "frame": "robot base", "calibration": prog.calibration.model_dump(mode="json"),
             "kinds": {str(int(k)): k.name.lower() for k in Move}, "count": len(tp), "checks": prog.checks,
             "note": "UR script poses are in metres: divide tcp[:3] by 1000 for movel/servol"}
+    if prog.layer_segments is not None:
+        head["layer_segments"] = list(prog.layer_segments)
     out_dir = Path(out_dir)
     fmt = "json" if len(tp) <= JSON_MAX_WAYPOINTS else "npz"
     path = out_dir / f"ur5_program.{fmt}"

@@ -109,6 +109,7 @@ class LayerOutline:
     normal    : (3,) the layer's build direction n (normalised here)
     thickness : (k_min, k_max), the layer's local build thickness range (mm)
     region    : closed loops (m, 3), first point not repeated: boundary of R(S) (contour kind 0)
+    segment   : the segment (spec §2b) of the layer; header ``layers[k].segment``
     hollow    : closed loops (m, 3): boundary of the hollow H(S), i.e. the inner boundary of the
                 printed material M(S) facing the hollow (contour kind 1)
     """
@@ -117,6 +118,8 @@ class LayerOutline:
     normal: np.ndarray
     thickness: tuple[float, float]
     region: list[np.ndarray] = field(default_factory=list)
+    #: the segment (spec §2b) the layer belongs to (0 for a one-segment plan)
+    segment: int = 0
     hollow: list[np.ndarray] = field(default_factory=list)
 
 
@@ -149,7 +152,8 @@ def layer_outlines(layers: Sequence, hollow) -> list[LayerOutline]:
         raise ValueError(f"{len(layers)} layers but {len(hollow.layers)} hollowing layers")
     return [LayerOutline(origin=np.asarray(L.origin, float), normal=np.asarray(L.normal, float),
                          thickness=(float(L.k_min), float(L.k_max)),
-                         region=rings_3d(h.region, L.origin, L.normal), hollow=rings_3d(h.hollow, L.origin, L.normal))
+                         region=rings_3d(h.region, L.origin, L.normal), hollow=rings_3d(h.hollow, L.origin, L.normal),
+                         segment=int(L.extras.get("segment", 0)))
             for L, h in zip(layers, hollow.layers)]
 
 
@@ -268,7 +272,8 @@ def pack_viewer_data(mesh_vertices, mesh_faces, path_pos, path_kind, path_layer,
                            "tilt_deg": math.degrees(math.acos(float(np.clip(n[2], -1.0, 1.0)))),
                            "thickness": [float(lo.thickness[0]), float(lo.thickness[1])],
                            "path_start": int(starts[k]), "path_end": int(ends[k]),
-                           "contour_start": c_start[k], "contour_end": c_start[k + 1]})
+                           "contour_start": c_start[k], "contour_end": c_start[k + 1],
+                           "segment": int(getattr(lo, "segment", 0))})
 
     arrays = {
         "mesh_position": _quantise(mv, lo3, scale),

@@ -5,6 +5,8 @@ All lengths in millimetres.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import trimesh
 
@@ -164,3 +166,40 @@ def spool(flange_r: float = 8.0, core_r: float = 3.5, flange_h: float = 2.0, cor
     core = mf.Manifold.cylinder(core_h + 0.2, core_r, core_r, segments).translate([0.0, 0.0, flange_h - 0.1])
     upper = mf.Manifold.cylinder(flange_h, flange_r, flange_r, segments).translate([0.0, 0.0, flange_h + core_h])
     return _manifold_to_trimesh(lower + core + upper)
+
+
+def tee(post_r: float = 3.0, post_h: float = 15.0, bar: tuple = (30.0, 6.0, 4.0)) -> trimesh.Trimesh:
+    """A T: a round post (r 3, 15 mm) carrying a bar (30 × 6 × 4 mm) centred on its top; the bar's
+    underside either side of the post is a flat ceiling 13.5 mm long."""
+    import manifold3d as mf
+    post = mf.Manifold.cylinder(post_h + 0.5, post_r, post_r, 32)
+    b = mf.Manifold.cube(list(bar)).translate([-bar[0] / 2, -bar[1] / 2, post_h])
+    return _manifold_to_trimesh(post + b)
+
+
+def mushroom(stem_r: float = 2.5, stem_h: float = 12.0, cap_r: float = 6.0, offset: float = 3.5,
+             flare_deg: float = 35.0) -> trimesh.Trimesh:
+    """A mushroom whose cap leans to one side: a thin stem (r 2.5, 12 mm), then a cap (r 6, 3 mm,
+    centred 3.5 mm off the stem's axis towards +x) carried by a flare whose underside rises at
+    ``flare_deg`` above the horizontal (beyond α = 45° from the vertical) on the +x side and is
+    flush with the stem on the other. It prints support-free only if the layers tilt towards +x
+    early enough, while still in the stem."""
+    import manifold3d as mf
+    stem = mf.Manifold.cylinder(stem_h + 0.2, stem_r, stem_r, 48)
+    reach = offset + cap_r - stem_r
+    rise = reach * math.tan(math.radians(flare_deg))
+    ring = lambda r, x, z: mf.Manifold.cylinder(0.01, r, r, 48).translate([x, 0.0, z])
+    flare = mf.Manifold.batch_hull([ring(stem_r, 0.0, stem_h), ring(cap_r, offset, stem_h + rise)])
+    cap = mf.Manifold.cylinder(3.0, cap_r, cap_r, 48).translate([offset, 0.0, stem_h + rise])
+    return _manifold_to_trimesh(stem + flare + cap)
+
+
+def egg(rx: float = 10.0, rz: float = 14.0, flat: float = 2.0, rings: int = 48) -> trimesh.Trimesh:
+    """An egg (ellipsoid 20 × 20 × 28 mm) standing on a small flat base: its bottom cut off by
+    ``flat`` mm leaves a disc (r ≈ 5.2 mm) to stand on, and the band just above it faces down
+    beyond any α. Rings of vertices lie at fixed heights (as a CAD export tessellates a solid of
+    revolution), the first one on the plate."""
+    zc = rz - flat
+    z = np.linspace(0.0, 2 * rz - flat - 0.05, rings)
+    r = rx * np.sqrt(np.clip(1.0 - ((z - zc) / rz) ** 2, 0.0, None))
+    return sweep(np.column_stack([np.zeros(rings), np.zeros(rings), z]), r, 64)

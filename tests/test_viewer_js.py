@@ -47,10 +47,19 @@ def blob() -> bytes:
     return viewer_bin(layers=LAYERS)
 
 
+def _segments_bin() -> bytes:
+    """The small plan with its upper half a second segment (spec §2b)."""
+    from viewer_fixture import encode_viewer_bin, synthetic_plan
+    plan = synthetic_plan(layers=LAYERS)
+    for k, ly in enumerate(plan["layers"]):
+        ly["segment"] = 0 if k < LAYERS // 2 else 1
+    return encode_viewer_bin(plan)
+
+
 @pytest.fixture(scope="module")
 def server(blob):
     files = {"plan.bin": blob, "arm.bin": viewer_bin(layers=LAYERS, arm=True),
-             "support.bin": viewer_bin(layers=LAYERS, support_layers=10)}
+             "support.bin": viewer_bin(layers=LAYERS, support_layers=10), "segments.bin": _segments_bin()}
     with tempfile.TemporaryDirectory() as tmp, serve_static(STATIC, Path(tmp), files) as base:
         yield base
 
@@ -375,3 +384,30 @@ def test_pixel_ratio_and_dispose(browser, server):
     assert out["size"] == [640, 400] and out["layersShown"] == 4 and out["canvasGone"] and out["frames"] >= 1
     assert errors == []
     page.close()
+
+
+def test_segments_are_coloured_apart(browser, server, viewer_page):
+    """A plan printed in segments (spec §2b) has a colour mode per segment, with a legend entry each."""
+    assert js(viewer_page, "() => window.hp.viewer.segmentCount()") == 1
+    page = browser.new_page(viewport={"width": 900, "height": 650}, device_scale_factor=1)
+    try:
+        page.goto(f"{server}/ui/static/viewer-demo.html?src=/data/segments.bin")
+        assert page.evaluate("window.viewerReady")["ok"]
+        assert js(page, "() => window.hp.viewer.segmentCount()") == 2
+        js(page, "() => window.hp.viewer.setVisible({ mesh: false })")
+        js(page, "() => window.hp.viewer.setColorMode('kind')")
+        kind = pixels(page)
+        js(page, "() => window.hp.viewer.setColorMode('segment')")
+        seg = pixels(page)
+        legend = js(page, "() => window.hp.viewer.legend()")
+        assert legend["mode"] == "segment" and [e["segment"] for e in legend["entries"]] == [0, 1]
+        assert legend["entries"][0]["color"] != legend["entries"][1]["color"]
+        # kind mode draws every print move blue; segment mode draws the upper segment red
+        assert changed(kind, seg) > 0.01
+
+        def red(img):
+            px = img[foreground(img)].astype(int)
+            return float((px[:, 0] > px[:, 2] + 60).mean())
+        assert red(seg) > red(kind) + 0.05
+    finally:
+        page.close()

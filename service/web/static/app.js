@@ -593,13 +593,15 @@ async function loadViewer(box, art, signal) {
       v.highlightLayer(k);
       const ly = layers[k] || {};
       label.textContent = `Layer ${k + 1} of ${L}` + (ly.tilt_deg !== undefined ? ` · tilt ${fmt(ly.tilt_deg)}°` : "") +
-        (ly.thickness ? ` · ${fmt(ly.thickness[0], 2)}–${fmt(ly.thickness[1], 2)} mm` : "");
+        (ly.thickness ? ` · ${fmt(ly.thickness[0], 2)}–${fmt(ly.thickness[1], 2)} mm` : "") +
+        (v.segmentCount() > 1 ? ` · segment ${ly.segment ?? 0}` : "");
     };
     slider.addEventListener("input", () => showLayer(Number(slider.value)));
     canvasBox.addEventListener("layerchange", (ev) => { slider.value = String(ev.detail.layer ?? ev.detail); showLayer(Number(slider.value)); });
     const mode = h("select", { id: "color-mode", "aria-label": "Colour by" },
       h("option", { value: "direction" }, "colour: build direction"), h("option", { value: "thickness" }, "colour: thickness"),
-      h("option", { value: "kind" }, "colour: move kind"));
+      h("option", { value: "kind" }, "colour: move kind"),
+      ...(v.segmentCount() > 1 ? [h("option", { value: "segment" }, "colour: segment")] : []));
     mode.addEventListener("change", () => v.setColorMode(mode.value));
     const hasArm = v.armInfo().available;
     const hasSupport = v.stats().supportSegments > 0;

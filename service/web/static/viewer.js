@@ -5,7 +5,7 @@
 //   const v = createViewer(container, { background: 0xf4f5f7 });
 //   v.setData(data); v.setLayer(k); v.setColorMode("direction" | "thickness" | "kind");
 //   v.setVisible({ mesh, paths, contours, hollow, travel, support, arm }); v.highlightLayer(k);
-//   v.setArmStep(i); v.armInfo(); v.resetCamera(); v.resize(); v.dispose(); v.stats();
+//   v.setArmStep(i); v.armInfo(); v.resetCamera(); v.resize(); v.dispose(); v.stats(); v.segmentCount();
 //
 // The robot (files with arm_* arrays): with `arm` visible the UR5's link capsules are drawn at a
 // waypoint of the current layer (setArmStep picks which of the layer's waypoints), placed by
@@ -35,7 +35,7 @@ const TOOL_COLOR = 0x64748b;
 const OBSTACLE_COLOR = 0xdc2626;
 const TABLE_COLOR = 0xcbd5e1;
 export const KIND_NAMES = ["print", "travel", "retract", "rotate", "approach", "support"];
-export const COLOR_MODES = ["direction", "thickness", "kind"];
+export const COLOR_MODES = ["direction", "thickness", "kind", "segment"];
 
 // sRGB colours (written to the framebuffer as they are).
 const KIND_COLORS = [0x2563eb, 0x94a3b8, 0xdc2626, 0x9333ea, 0x16a34a, 0xf59e0b];
@@ -43,6 +43,8 @@ const KIND_COLORS = [0x2563eb, 0x94a3b8, 0xdc2626, 0x9333ea, 0x16a34a, 0xf59e0b]
 const SUPPORT_KIND = 5;
 const UNKNOWN_KIND_COLOR = 0x111827;
 const NON_PRINT_COLOR = 0xa3acb9; // non-print moves in the direction/thickness modes
+/** Segments (spec §2b) in print order: one colour each, repeating after eight. */
+export const SEGMENT_COLORS = [0x2563eb, 0xdc2626, 0x16a34a, 0x9333ea, 0xea580c, 0x0891b2, 0xdb2777, 0x65a30d];
 const DIRECTION_RAMP = [0x2b59c3, 0x2fa4d8, 0x6cc35a, 0xf2c230, 0xd7301f]; // blue -> red over 0..max tilt
 const THICKNESS_RAMP = [0x440154, 0x3b528b, 0x21918c, 0x5ec962, 0xfde725]; // viridis over the thickness range
 const REGION_COLOR = 0x475569;
@@ -429,6 +431,21 @@ function pathColors(data, mode, info) {
       out[i * 3] = lut[j];
       out[i * 3 + 1] = lut[j + 1];
       out[i * 3 + 2] = lut[j + 2];
+    }
+  } else if (mode === "segment") {
+    const segs = data.header.layers.map((ly) => ly.segment ?? 0);
+    for (let i = 0; i < P; i++) {
+      const o = i * 3;
+      if (kind[i] === 0) {
+        const c = SEGMENT_COLORS[segs[layer[i]] % SEGMENT_COLORS.length];
+        out[o] = (c >> 16) & 255;
+        out[o + 1] = (c >> 8) & 255;
+        out[o + 2] = c & 255;
+      } else if (kind[i] === SUPPORT_KIND) {
+        out.set(supportRgb, o);
+      } else {
+        out.set(nonPrint, o);
+      }
     }
   } else if (mode === "direction") {
     const ramp = rampLut(DIRECTION_RAMP, 256);
@@ -1035,6 +1052,11 @@ export function createViewer(container, options = {}) {
 
   // -- introspection ---------------------------------------------------------------------------
 
+  /** Number of segments (spec §2b) of the plan shown: 1 for a plan printed in one piece. */
+  function segmentCount() {
+    return data ? Math.max(0, ...data.header.layers.map((ly) => ly.segment ?? 0)) + 1 : 0;
+  }
+
   function stats() {
     // counts at full detail (what the layer range covers), whether or not a coarse frame is up
     const drawn = (grp, on = grp.base.visible) => (on ? grp.base.geometry.drawRange.count / 2 : 0);
@@ -1060,6 +1082,11 @@ export function createViewer(container, options = {}) {
   function legend() {
     if (state.colorMode === "kind") {
       return { mode: "kind", entries: KIND_NAMES.map((name, kind) => ({ kind, name, color: hex(KIND_COLORS[kind]) })) };
+    }
+    if (state.colorMode === "segment") {
+      const n = Math.max(1, segmentCount());
+      return { mode: "segment", entries: Array.from({ length: n }, (_, s) => ({ segment: s, name: `segment ${s}`,
+        color: hex(SEGMENT_COLORS[s % SEGMENT_COLORS.length]) })), nonPrint: hex(NON_PRINT_COLOR) };
     }
     const info = plan?.info;
     if (state.colorMode === "direction") {
@@ -1100,5 +1127,6 @@ export function createViewer(container, options = {}) {
     renderer, scene, camera, controls, container,
     get data() { return data; },
     setData, setLayer, setColorMode, setVisible, setArmStep, armInfo, highlightLayer, resetCamera, resize, render, stats, legend, getState, dispose,
+    segmentCount,
   };
 }
