@@ -1,12 +1,12 @@
 """Benchmark: which parts get a plan (issue #14). One command:
 
-    python bench/bench_corpus.py [--only corpus,peer,public,columns] [--timeout 900] [--write]
+    python bench/bench_corpus.py [--only corpus,peer,public,columns] [--match NAME,...] [--timeout 900] [--write]
 
 Plans every mesh under ``../shared/meshes/`` (corpus, peer, public and the shared columns) with
 default parameters in a fresh ``hollowprint plan`` process each, checks every plan with
 ``../shared/tools/check_plan.py --support``, slices the same mesh with PrusaSlicer (3-axis,
 0.2 mm layers, supports at 45°, the file's orientation) in the same run, and prints a Markdown
-table: mesh, faces, genus, outcome (planned / refused with the code), layers, max tilt,
+table: mesh, faces, genus, outcome (planned / refused with the code), layers, segments (spec §2b), max tilt,
 material saved, our support's share of the filament (spec §2c), plan seconds, checker,
 PrusaSlicer's support share and seconds. ``--write``
 appends the table, with the machine, its load and the date, to ``bench/RESULTS.md``.
@@ -74,7 +74,8 @@ def plan(mesh: Path, out: Path, timeout: float) -> dict:
                saved=100 * rep["volumes"]["material_saved"], checker=summary,
                orientation=rep.get("orientation", {}).get("mode"),
                noise=summary.get("overhang_noise_facets"),
-               support=(rep.get("support") or {}).get("filament_share_pct", 0.0))
+               support=(rep.get("support") or {}).get("filament_share_pct", 0.0),
+               segments=(rep.get("segments") or {}).get("count", 1))
     return res
 
 
@@ -87,14 +88,16 @@ def row(group: str, mesh: Path, r: dict, p: dict) -> str:
     tilt = f"{r['tilt']:.1f}°" if planned else "—"
     saved = f"{r['saved']:.1f} %" if planned else "—"
     ours = f"{r.get('support', 0.0):.2f} %" if planned else "—"
+    segs = r.get("segments", 1) if planned else "—"
     return (f"| {group}/{mesh.name} | {r.get('faces', '—')} | {r.get('genus', '—')} | {r['outcome']} | "
-            f"{r.get('layers', '—')} | {tilt} | {saved} | {ours} | {r['wall']:.1f} | {chk_s} | {ps} |")
+            f"{r.get('layers', '—')} | {segs} | {tilt} | {saved} | {ours} | {r['wall']:.1f} | {chk_s} | {ps} |")
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--only", default="corpus,peer,public,columns")
     ap.add_argument("--timeout", type=float, default=900.0, help="seconds per plan")
+    ap.add_argument("--match", default="", help="only meshes whose file name contains one of these (comma-separated)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "out" / "corpus"))
     ap.add_argument("--no-prusa", action="store_true")
     ap.add_argument("--write", action="store_true", help="append the table to bench/RESULTS.md")
@@ -103,7 +106,10 @@ def main() -> int:
     lines, results = [], []
     load0 = os.getloadavg()
     t0 = time.time()
+    match = [m for m in a.match.split(",") if m]
     for group, mesh in meshes(a.only.split(",")):
+        if match and not any(m in mesh.name for m in match):
+            continue
         d = out / group / mesh.stem
         d.mkdir(parents=True, exist_ok=True)
         r = plan(mesh, d / "plan", a.timeout)
@@ -114,10 +120,10 @@ def main() -> int:
         print(lines[-1], flush=True)
     corpus = [x for x in results if x["mesh"].startswith("corpus/")]
     ok = [x for x in corpus if x["outcome"] == "planned" and x["checker_ok"]]
-    head = ["| mesh | faces | genus | outcome | layers | max tilt | material saved | our support | plan s | checker "
-            "| PrusaSlicer support | PrusaSlicer s |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    head = ["| mesh | faces | genus | outcome | layers | segments | max tilt | material saved | our support | plan s "
+            "| checker | PrusaSlicer support | PrusaSlicer s |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     ver = subprocess.run(["dpkg-query", "-W", "-f=${Version}", "prusa-slicer"], capture_output=True, text=True).stdout
-    title = (f"\n## {time.strftime('%Y-%m-%d')} — which parts get a plan: the corpus (issue #14)\n\n"
+    title = (f"\n## {time.strftime('%Y-%m-%d')} — which parts get a plan: the corpus (issues #14, #15)\n\n"
              f"`python bench/bench_corpus.py {' '.join(sys.argv[1:])}` on {platform.node()} ({os.cpu_count()} cores, "
              f"{platform.platform()}), load {load0[0]:.2f} at the start, {time.time() - t0:.0f} s in all; "
              f"default parameters; PrusaSlicer {ver or 'n/a'} (0.2 mm, supports at 45°, 20 % infill).\n\n"

@@ -166,6 +166,64 @@ def test_agent_killed_mid_job_never_repeats_a_layer(svc, fake, tmp_path):  # noq
                 p.stop()
 
 
+def test_a_plan_in_segments_printed_and_resumed_in_its_second_segment(svc, fake, tmp_path):  # noqa: F811
+    """Spec §2b end to end: a small Y (trunk and two branch pieces, printed interleaved) on the fake
+    controller through the real ur_rtde; a SIGKILL once the branches are under way; the restarted
+    agent reports the interruption with the segment, and the resume prints every layer once."""
+    import json
+
+    from machine_agent.journal import Journal
+    from meshgen import y_shape
+    mesh = y_shape(60.0)
+    mesh.apply_scale(0.4)
+    path = tmp_path / "y_small.stl"
+    mesh.export(path)
+    fake.restart({"time_scale": 25.0})
+    jid, n = planned_and_released(svc, machine="ur5-seg", mesh=path)
+    prog = program_of(svc, jid, tmp_path)
+    segs = prog.header["layer_segments"]
+    assert len(segs) == n and sorted(set(segs)) == [0, 1, 2]
+    first_branch = segs.index(1)
+    a1 = _agent_proc(svc, tmp_path, "a1.log", machine="ur5-seg")
+    a2 = None
+    try:
+        _wait_job(svc, jid, lambda j: j["state"] == "printing" and j["layers_done"] >= first_branch + 3, 300, (a1,))
+        a1.kill9()
+        fake.restart({"time_scale": 25.0})
+        a2 = _agent_proc(svc, tmp_path, "a2.log", machine="ur5-seg")
+        j = _wait_job(svc, jid, lambda j: j["state"] == "interrupted", 60, (a2,))
+        journal = Journal(tmp_path / "journal.db")
+        cut = j["layers_done"]
+        assert cut >= first_branch + 3 and segs[cut] in (1, 2)
+        ends = [e for e in journal.entries(jid) if e["kind"] == "interrupted"]
+        if ends[-1]["detail"].get("open_layer") is not None:      # killed inside a layer
+            assert ends[-1]["detail"]["segment"] == segs[ends[-1]["detail"]["open_layer"]]
+            assert f"(segment {ends[-1]['detail']['segment']})" in ends[-1]["detail"]["reason"]
+        # every layer journalled as started names its segment
+        started = [e for e in journal.entries(jid) if e["kind"] == "layer_started"]
+        assert started and all(e["detail"]["segment"] == segs[e["layer"]] for e in started)
+        uncertain = None
+        with client(svc, "operator") as c:
+            r = c.post(f"/v1/jobs/{jid}/resume", json={})
+            if r.status_code == 409 and r.json()["error"]["code"] == "resume_layer_uncertain":
+                # killed during a layer's last motion: the operator has it printed again
+                uncertain = r.json()["error"]["details"]["uncertain_layer"]
+                r = c.post(f"/v1/jobs/{jid}/resume", json={"from_layer": uncertain})
+                cut = uncertain
+            assert r.status_code == 200, r.text
+        j = _wait_job(svc, jid, lambda j: j["state"] in ("done", "aborted"), 400, (a2,))
+        assert j["state"] == "done", a2.tail()
+        times = Journal(tmp_path / "journal.db").times_done(jid)
+        assert {k: v for k, v in times.items() if k != uncertain} == {k: 1 for k in range(n) if k != uncertain}
+        claims = [e for e in Journal(tmp_path / "journal.db").entries(jid) if e["kind"] == "claimed"]
+        assert [e["layer"] for e in claims] == [0, cut]
+        assert "in segment" in a2.tail(200) and json.dumps(segs[cut]) in a2.tail(200)
+    finally:
+        for p in (a1, a2):
+            if p is not None:
+                p.stop()
+
+
 FAULTS = {
     # fault name: (control-channel line that arms it, the fake's state event, accepted abort reasons)
     "protective_stop": ('faults {"protective_stop_after_moves": 1}', "protective_stop", {"protective_stop"}),

@@ -42,10 +42,11 @@ def client(svc, role) -> httpx.Client:
     return httpx.Client(base_url=svc["url"], headers={"Authorization": f"Bearer {svc['keys'][role]}"}, timeout=30)
 
 
-def planned_and_released(svc, machine="sim-1", pool=None) -> tuple[str, int]:
-    mesh = tiny_column(svc["dir"] / "t.stl")
+def planned_and_released(svc, machine="sim-1", pool=None, mesh=None) -> tuple[str, int]:
+    mesh = mesh or tiny_column(svc["dir"] / "t.stl")
     with client(svc, "submitter") as c:
-        jid = c.post("/v1/jobs", files={"file": ("t.stl", mesh.read_bytes())}, data={"params": FAST_PARAMS}).json()["id"]
+        jid = c.post("/v1/jobs", files={"file": (mesh.name, mesh.read_bytes())},
+                     data={"params": FAST_PARAMS}).json()["id"]
     s = svc["settings"]
     assert run_plan(s, open_store(s), jid).status == "succeeded"
     with client(svc, "operator") as c:
