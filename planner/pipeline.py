@@ -26,9 +26,9 @@ from .intake import Intake, intake_file
 from .machine_config import MachineConfig
 from .params import PlanParams
 from .previews import render_previews
+from .segments import SegmentPlan, assemble, layer_to, plan_segments, verify_segments
 from .self_check import check_toolpath, verify_hollow
 from .sequence import Layer, SequenceResult, plan_sequence
-from .segments import SegmentPlan, assemble, layer_to, plan_segments, verify_segments
 from .skeleton import Skeleton, extract_skeleton
 from .support import INTERFACE_LAYERS, SupportPlan, first_layer_patches, plan_support, support_paths, verify_support
 from .toolpath import LOOPS_SHARE, LayerLoops, filament_mass, plan_toolpath, print_time

@@ -294,7 +294,6 @@ class SegmentSearch:
 
     # -- candidates
     def candidates(self, part_own: Part, man, prefix: list[Layer]) -> list[dict]:
-        i = len(prefix)
         top = prefix[-1]
         # how far each earlier layer lies below the last one, along the last one's normal
         depth_of = np.array([float((top.origin - L.origin) @ top.normal) for L in prefix])
@@ -346,7 +345,9 @@ class SegmentSearch:
             lift = (c.vertices[c.faces] - L.origin) @ n
             off_base = lift.max(axis=1) > self.params.plate_contact
             over = (fn @ n < -self.sin_a) & off_base
-            F.append(fn[over]); A.append(ar[over]); C.append(ce[over])
+            F.append(fn[over])
+            A.append(ar[over])
+            C.append(ce[over])
         if not F:
             return []
         F, A, C = np.vstack(F), np.concatenate(A), np.vstack(C)
@@ -510,7 +511,7 @@ def assemble(sp: SegmentPlan, part: Part, params: PlanParams, checks: list[dict]
     hchecks, docs, per_seg = [], [], []
     floor = roof = 0
     hstats: dict = {}
-    for s, chk in zip(sp.segments, checks):
+    for s in sp.segments:
         hol = hollow_layers(s.host, s.layers, params)
         hchk = verify_hollow(s.layers, hol, params)
         hchecks.append(hchk)
@@ -522,7 +523,7 @@ def assemble(sp: SegmentPlan, part: Part, params: PlanParams, checks: list[dict]
         bo, bn = s.base_origin, s.base_normal / np.linalg.norm(s.base_normal)
         below = (bo.copy(), bn.copy())
         moved = []
-        for m, (L, h) in enumerate(zip(s.layers, hol.layers)):
+        for L, h in zip(s.layers, hol.layers):
             # every layer names the plane it is printed on: layers of segments may interleave
             L2 = layer_to(L, s.to_plate, segment=s.index, base=below)
             below = (L2.origin.copy(), L2.normal.copy())

@@ -248,6 +248,27 @@ def order_loops(loops: list[np.ndarray], start_xy: np.ndarray
     return out, order, flipped, shifts
 
 
+#: largest change of the nozzle axis (degrees) of one rotation move between segments (spec §2b)
+SEGMENT_TURN_STEP = 10.0
+
+
+def _turn(a: np.ndarray, b: np.ndarray, step_deg: float) -> list[np.ndarray]:
+    """Unit axes from a (exclusive) to b (inclusive) along the great circle, at most step_deg apart."""
+    a = np.asarray(a, float) / np.linalg.norm(a)
+    b = np.asarray(b, float) / np.linalg.norm(b)
+    ang = math.acos(float(np.clip(a @ b, -1.0, 1.0)))
+    k = max(1, math.ceil(math.degrees(ang) / step_deg))
+    if ang < 1e-12:
+        return [b]
+    out = []
+    for j in range(1, k + 1):
+        t = j / k
+        v = (math.sin((1 - t) * ang) * a + math.sin(t * ang) * b) / math.sin(ang)
+        out.append(v / np.linalg.norm(v))
+    out[-1] = b
+    return out
+
+
 def local_thickness(points: np.ndarray, prev_origin, prev_normal, normal) -> np.ndarray:
     """(m,) k = ((x − p0)·n0)/(n·n0) for points x (m, 3) on the layer (spec §2)."""
     n0 = np.asarray(prev_normal, float)
@@ -377,7 +398,11 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
                 # of everything printed so far, rotate there, and come down onto its first layer
                 z_safe = max(top_z + c, up[2], over[2])
                 b.add(np.array([up[0], up[1], z_safe]), pn, last_i, Move.TRAVEL, 0.0, vt, 0.0)
-                b.add(np.array([over[0], over[1], z_safe]), n, i, Move.ROTATE, 0.0, vt, 0.0)
+                # the turn between two segments' directions can be large: in steps of at most
+                # SEGMENT_TURN_STEP (one joint move of the arm each), the first while moving over
+                above = np.array([over[0], over[1], z_safe])
+                for ax in _turn(pn, n, SEGMENT_TURN_STEP):
+                    b.add(above, ax, i, Move.ROTATE, 0.0, vt, 0.0)
                 b.add(over, n, i, Move.TRAVEL, 0.0, vt, 0.0)
                 stats["segment_changes"] = stats.get("segment_changes", 0) + 1
             else:

@@ -68,6 +68,15 @@ def run_checker(mesh: Path, layers: Path, support: bool = True) -> subprocess.Co
     return subprocess.run(args, capture_output=True, text=True, timeout=300)
 
 
+def checked_ok(mesh: Path, layers: Path) -> dict:
+    """``tools/check_plan.py --support`` on a plan: asserts it is ok, returns its JSON summary."""
+    import json
+    chk = run_checker(mesh, layers)
+    summary = json.loads(chk.stdout.strip().splitlines()[-1])
+    assert chk.returncode == 0 and summary["ok"], summary
+    return summary
+
+
 #: modules whose tests share an expensive module-scoped fixture (a running service, a plan):
 #: under ``pytest -n 2 --dist loadgroup`` each runs on one worker, so the fixture is built once
 #: (with plain ``--dist load`` every worker that gets one of its tests builds it again)

@@ -172,13 +172,15 @@ def test_a_plan_in_segments_printed_and_resumed_in_its_second_segment(svc, fake,
     agent reports the interruption with the segment, and the resume prints every layer once."""
     import json
 
-    from machine_agent.journal import Journal
     from meshgen import y_shape
+
+    from machine_agent.journal import Journal
+    faulthandler.dump_traceback_later(900, exit=True)       # a plan and two runs of a 60-layer print
     mesh = y_shape(60.0)
-    mesh.apply_scale(0.4)
+    mesh.apply_scale(0.3)
     path = tmp_path / "y_small.stl"
     mesh.export(path)
-    fake.restart({"time_scale": 25.0})
+    fake.restart({"time_scale": 50.0})
     jid, n = planned_and_released(svc, machine="ur5-seg", mesh=path)
     prog = program_of(svc, jid, tmp_path)
     segs = prog.header["layer_segments"]
@@ -189,7 +191,7 @@ def test_a_plan_in_segments_printed_and_resumed_in_its_second_segment(svc, fake,
     try:
         _wait_job(svc, jid, lambda j: j["state"] == "printing" and j["layers_done"] >= first_branch + 3, 300, (a1,))
         a1.kill9()
-        fake.restart({"time_scale": 25.0})
+        fake.restart({"time_scale": 50.0})
         a2 = _agent_proc(svc, tmp_path, "a2.log", machine="ur5-seg")
         j = _wait_job(svc, jid, lambda j: j["state"] == "interrupted", 60, (a2,))
         journal = Journal(tmp_path / "journal.db")

@@ -3,15 +3,13 @@ the orientation search, on meshes built in code. Every plan is checked by the in
 ``tools/check_plan.py`` (which applies the spec's two tolerances exactly)."""
 from __future__ import annotations
 
-import json
-
 import pytest
 import trimesh
 
 from planner import errors
 from planner.params import PlanParams
 from planner.pipeline import plan_file
-from tests.conftest import run_checker
+from tests.conftest import checked_ok
 from tests.meshgen import bent_column, fin_block, ledge_column, y_shape
 
 
@@ -19,9 +17,7 @@ def _plan(tmp_path, mesh: trimesh.Trimesh, name: str, **params):
     p = tmp_path / f"{name}.stl"
     mesh.export(p)
     res = plan_file(p, tmp_path / name, PlanParams(**params))
-    chk = run_checker(p, tmp_path / name / "layers.json")
-    summary = json.loads(chk.stdout.strip().splitlines()[-1])
-    assert chk.returncode == 0 and summary["ok"], summary
+    summary = checked_ok(p, tmp_path / name / "layers.json")
     return res, summary
 
 

@@ -21,7 +21,7 @@ from planner.toolpath import plan_toolpath
 from planner.toolpath_io import load_toolpath
 from planner.toolpath_model import Move
 from planner.ur5_program import build_ur5_program
-from tests.conftest import run_checker
+from tests.conftest import checked_ok
 from tests.meshgen import y_shape
 
 
@@ -36,9 +36,7 @@ def y60(tmp_path_factory):
 
 def test_a_y_at_60_degrees_plans_as_three_segments_and_passes_the_checker(y60):
     mesh, out, res = y60
-    chk = run_checker(mesh, out / "layers.json")
-    summary = json.loads(chk.stdout.strip().splitlines()[-1])
-    assert chk.returncode == 0 and summary["ok"], summary
+    summary = checked_ok(mesh, out / "layers.json")
     assert summary["segments"] == 3 and summary["violations"]["segment_base"] == 0
     seg = res.report["segments"]
     assert seg["count"] == 3

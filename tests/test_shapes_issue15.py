@@ -11,7 +11,7 @@ import pytest
 
 from planner.params import PlanParams
 from planner.pipeline import plan_file
-from tests.conftest import run_checker
+from tests.conftest import checked_ok
 from tests.meshgen import egg, mushroom, tee
 
 STANDING = PlanParams(rotation=[0.0, 0.0, 0.0])
@@ -21,9 +21,7 @@ def _plan(tmp_path, name, mesh, params=STANDING):
     p = tmp_path / f"{name}.stl"
     mesh.export(p)
     res = plan_file(p, tmp_path / name, params)
-    chk = run_checker(p, tmp_path / name / "layers.json")
-    summary = json.loads(chk.stdout.strip().splitlines()[-1])
-    assert chk.returncode == 0 and summary["ok"], summary
+    summary = checked_ok(p, tmp_path / name / "layers.json")
     return res, summary
 
 

@@ -17,7 +17,7 @@ from planner.support import plan_support, verify_support
 from planner.toolpath_io import load_toolpath
 from planner.toolpath_model import Move
 from planner.verify import verify_layers
-from tests.conftest import run_checker
+from tests.conftest import checked_ok
 from tests.gcode_reader import parse_gcode
 from tests.meshgen import spool
 
@@ -37,9 +37,7 @@ def planned(tmp_path_factory):
 
 def test_a_part_no_direction_prints_gets_support_and_passes_the_checker(planned):
     mesh, out, res = planned
-    chk = run_checker(mesh, out / "layers.json")
-    summary = json.loads(chk.stdout.strip().splitlines()[-1])
-    assert chk.returncode == 0 and summary["ok"], summary
+    checked_ok(mesh, out / "layers.json")
     sup = res.report["support"]
     assert sup["used"] and sup["mode"] == "minimal"
     assert sup["volume_mm3"] > 0 and 0 < sup["filament_share_pct"] < 60
