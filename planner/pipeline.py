@@ -34,7 +34,7 @@ from .support import INTERFACE_LAYERS, SupportPlan, first_layer_patches, plan_su
 from .toolpath import LOOPS_SHARE, LayerLoops, filament_mass, plan_toolpath, print_time
 from .toolpath_io import write_toolpath
 from .toolpath_model import Move
-from .ur5_program import build_ur5_program, viewer_arm, write_ur5_program
+from .ur5_program import build_ur5_program, nozzle_preflight, viewer_arm, write_ur5_program
 from .verify import verify_layers
 from .viewer_data import FILE_NAME as VIEWER_FILE
 from .viewer_data import build_viewer_data, write_viewer_data
@@ -199,8 +199,14 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         programs: dict = {}
         prog = None
         if "gcode" in machine.programs:
+            # the nozzle against the plate and the part printed so far (every segment before): a
+            # plate-frame check, the same for the A/C machine as for the UR5 (which runs it itself)
+            col = None if "ur5" in machine.programs else nozzle_preflight(tp, layers, intake.part, machine.nozzle,
+                                                                          segments=seg_meshes)
             files["gcode"] = out / "program.gcode"
             programs["gcode"] = write_gcode_atomic(tp, machine, params, files["gcode"])
+            if col is not None:
+                programs["gcode"]["collision"] = col
         if "ur5" in machine.programs:
             prog = build_ur5_program(tp, layers, intake.part, machine, segments=seg_meshes)
             files["ur5_program"] = write_ur5_program(prog, out)

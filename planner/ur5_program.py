@@ -205,6 +205,28 @@ def collision_check(tp: Toolpath, layers: list[Layer], part: Part, nozzle: Nozzl
     return res
 
 
+def nozzle_preflight(tp: Toolpath, layers: list[Layer], part: Part, nozzle: NozzleModel,
+                     segments: list | None = None) -> dict:
+    """:func:`collision_check`, raising :class:`PreflightFailed` with the layer, the waypoint, the
+    place and (spec §2b) the earlier segment the nozzle would touch. The check is in the plate
+    frame, so it holds for every machine: the UR5 program and the A/C G-code both run it."""
+    col = collision_check(tp, layers, part, nozzle, segments=segments)
+    if not col["ok"]:
+        f = col["first"]
+        what = ("the plate" if f["what"] == "plate" else
+                f"the printed part at {f['point']} ({f['height']:.2f} mm above the layer, {f['distance']:.2f} mm "
+                f"from the nozzle axis)")
+        if f.get("hit_segment") is not None and f["hit_segment"] != f["segment"]:
+            what += (f", which segment {f['hit_segment']} printed before segment {f['segment']}: this segment "
+                     "order brings the nozzle into an earlier segment")
+        raise PreflightFailed(f"collision at layer {f['layer']}, waypoint {f['waypoint']}: the nozzle model touches {what}",
+                              layer=f["layer"], waypoint=f["waypoint"], reason=f"collision_{f['what']}",
+                              **({"point": f["point"]} if "point" in f else {}),
+                              **({"segment": f["segment"], "hit_segment": f["hit_segment"]}
+                                 if "hit_segment" in f else {}))
+    return col
+
+
 def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: MachineConfig,
                       segments: list | None = None) -> Ur5Program:
     """Waypoints, IK preflight, speed and collision checks; raises :class:`PreflightFailed`."""
@@ -232,20 +254,7 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
         raise PreflightFailed(f"UR5 preflight failed at layer {int(tp.layer[i])}: speed {tp.feed[i]:g} mm/s exceeds "
                               f"the cell's max_tcp_speed {cal.max_tcp_speed:g} mm/s", layer=int(tp.layer[i]),
                               waypoint=i, reason="speed")
-    col = collision_check(tp, layers, part, cfg.nozzle, segments=segments)
-    if not col["ok"]:
-        f = col["first"]
-        what = ("the plate" if f["what"] == "plate" else
-                f"the printed part at {f['point']} ({f['height']:.2f} mm above the layer, {f['distance']:.2f} mm "
-                f"from the nozzle axis)")
-        if f.get("hit_segment") is not None and f["hit_segment"] != f["segment"]:
-            what += (f", which segment {f['hit_segment']} printed before segment {f['segment']}: this segment "
-                     "order brings the nozzle into an earlier segment")
-        raise PreflightFailed(f"collision at layer {f['layer']}, waypoint {f['waypoint']}: the nozzle model touches {what}",
-                              layer=f["layer"], waypoint=f["waypoint"], reason=f"collision_{f['what']}",
-                              **({"point": f["point"]} if "point" in f else {}),
-                              **({"segment": f["segment"], "hit_segment": f["hit_segment"]}
-                                 if "hit_segment" in f else {}))
+    col = nozzle_preflight(tp, layers, part, cfg.nozzle, segments=segments)
     meas = path.measures
     checks = {"waypoints": len(tp), "ik_ok": True, "collision": col, "max_joint_step": float(np.nanmax(path.joint_step)),
               "min_wrist": float(np.nanmin(meas["wrist"])), "min_elbow": float(np.nanmin(meas["elbow"])),

@@ -50,11 +50,21 @@ def cmd_plan(args) -> int:
     print(f"planned {len(res.layers)} layers (max tilt {seq['tilt_max_deg']:.2f}°) for {args.mesh}; "
           f"{res.report['hollowing']['mode']} hollowing saves {100 * vol['material_saved']:.1f} % of the material"
           + (f"; support under {sup['patches']} overhang patches no direction prints support-free, "
-             f"{sup['filament_share_pct']:.1f} % of the filament" if sup.get("used") else "; support-free"))
+             f"{sup['filament_share_pct']:.1f} % of the filament" if sup.get("used") else "; support-free")
+          + _segments_line(res.report))
     print(f"artefacts in {Path(args.out).resolve()}:")
     for name, path in res.files.items():
         print(f"  {name:17s} {path.resolve()}")
     return 0
+
+
+def _segments_line(report: dict) -> str:
+    seg = report.get("segments") or {}
+    if seg.get("count", 1) <= 1:
+        return ""
+    return (f"; printed in {seg['count']} segments (" + ", ".join(
+        f"{d['index']}: {d['layers']} layers" + (f" on segment {d['parent']}" if d["parent"] is not None else "")
+        for d in seg["list"]) + ")")
 
 
 def cmd_inspect(args) -> int:
@@ -88,6 +98,13 @@ def cmd_inspect(args) -> int:
         print(f"  support   {'none: support-free' if not sup.get('used') else ''}"
               + (f"{sup['volume_mm3']:.1f} mm³ on {sup['layers']} layers under {sup['patches']} overhang patches, "
                  f"{sup['filament_share_pct']:.1f} % of the filament" if sup.get("used") else ""))
+        seg = report.get("segments") or {}
+        if seg.get("count", 1) > 1:
+            for d in seg["list"]:
+                base = d["base"]
+                print(f"  segment   {d['index']}: {d['layers']} layers, {d['volume_mm3']:.1f} mm³, "
+                      + ("on the plate" if d["parent"] is None else
+                         f"on segment {d['parent']} at {base['origin']} (normal {base['normal']})") + f"  {d['mesh']}")
         print(f"  time      estimated print {report['time']['estimated_print_s'] / 3600:.2f} h, "
               f"{report['toolpath']['moves']} moves")
         for name, info in report.get("programs", {}).items():

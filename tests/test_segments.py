@@ -20,7 +20,7 @@ from planner.segments import assemble, interleave, own_frame, plan_segments, ver
 from planner.toolpath import plan_toolpath
 from planner.toolpath_io import load_toolpath
 from planner.toolpath_model import Move
-from planner.ur5_program import build_ur5_program
+from planner.ur5_program import build_ur5_program, nozzle_preflight
 from tests.conftest import checked_ok
 from tests.meshgen import y_shape
 
@@ -113,6 +113,19 @@ def test_the_preflight_refuses_a_segment_order_in_which_the_nozzle_hits_an_earli
     asm = assemble(sp, it.part, params, verify_segments(sp, params))
     tp = plan_toolpath(asm.layers, [h.material for h in asm.hollow.layers], params)
     groups = [(s.mesh, np.asarray(d["layers"])) for s, d in zip(sp.segments, asm.docs)]
+    # the nozzle check alone (what the A/C G-code runs): the nozzle's cone touches the first piece
+    with pytest.raises(errors.PlanError) as ec:
+        nozzle_preflight(tp, asm.layers, it.part, MachineConfig().nozzle, segments=groups)
+    dc = ec.value.details
+    assert dc["reason"] == "collision_part" and dc["segment"] == 2 and dc["hit_segment"] == 1
+    assert dc["layer"] in asm.docs[2]["layers"] and len(dc["point"]) == 3
+    assert "segment 1 printed before segment 2" in ec.value.message
+    # interleaved (the planner's order) the same pieces pass it
+    sp2 = plan_segments(it.part, params)
+    ok = assemble(sp2, it.part, params, verify_segments(sp2, params))
+    tp_ok = plan_toolpath(ok.layers, [h.material for h in ok.hollow.layers], params)
+    assert nozzle_preflight(tp_ok, ok.layers, it.part, MachineConfig().nozzle,
+                            segments=[(s.mesh, np.asarray(d["layers"])) for s, d in zip(sp2.segments, ok.docs)])["ok"]
     with pytest.raises(errors.PlanError) as ei:
         build_ur5_program(tp, asm.layers, it.part, MachineConfig(), segments=groups)
     d = ei.value.details
@@ -155,3 +168,14 @@ def test_interleave_prints_the_lowest_piece_at_the_wall_first():
     seq = interleave([[(a, m) for m in range(3)], [(b, m) for m in range(3)]], np.zeros(3),
                      np.array([0.0, 0.0, 1.0]), None)
     assert [r is a for r, m in seq] == [True] * 3 + [False] * 3
+
+
+def test_inspect_lists_the_segments(y60):
+    import subprocess
+    import sys
+    mesh, out, res = y60
+    r = subprocess.run([sys.executable, "-m", "service.cli", "inspect", str(out)], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr
+    lines = [ln for ln in r.stdout.splitlines() if ln.strip().startswith("segment")]
+    assert len(lines) == 3 and "on the plate" in lines[0] and "on segment 0" in lines[1] and "segment_2.stl" in lines[2]
