@@ -24,8 +24,8 @@ planes scored by the overhang area that remains):
   manage; the sequence may bend, so it is a ranking, not a verdict), plus a charge per piece
   (``SEGMENT_CHARGE`` of the part's area), as the peer weighs the number of pieces. The
   ``BEAM`` best candidates are planned for real, recursively (a piece that is refused again
-  is cut again, down to ``MAX_DEPTH``), the first whose pieces all plan is taken, inside a
-  wall-clock budget.
+  is cut again, down to ``MAX_DEPTH``), the first whose pieces all plan is taken, within a
+  budget of ``MAX_PIECE_PLANS`` pieces planned.
 
 Every piece is planned in its own frame, in which its base plane is the plate (z = 0, +Z):
 the sequence, the facet rule's ``plate_contact`` and the hollowing then apply to a segment
@@ -63,8 +63,11 @@ MAX_DEPTH = 4
 SEGMENT_CHARGE = 0.01
 #: pieces smaller than this share of the part's volume make a candidate worthless (slivers)
 MIN_PIECE_SHARE = 0.004
-#: wall-clock budget of the whole search, seconds
-SEGMENT_BUDGET_S = 300.0
+#: budget of the whole search: pieces planned (a count, not seconds, so that the outcome does not
+#: depend on the machine's load, as the sequence's own budget)
+MAX_PIECE_PLANS = 24
+#: a last-resort wall-clock guard (seconds) on top of the count
+SEGMENT_BUDGET_S = 1800.0
 #: a candidate must leave at most this share of the unsplit piece's overhang (best single direction)
 MIN_GAIN = 0.25
 #: search effort of each piece's sequence (a share of planner.sequence.SEARCH_BUDGET)
@@ -215,8 +218,9 @@ class SegmentSearch:
         v[:, 2] = np.maximum(v[:, 2], 0.0)
         own = trimesh.Trimesh(v, own.faces, process=False)
         part_own = part_of(own)
-        if time.perf_counter() > self.deadline:
-            raise InfeasibleSequence("the segment search ran out of its time budget", reason="segment_budget")
+        if self.tried >= MAX_PIECE_PLANS or time.perf_counter() > self.deadline:
+            raise InfeasibleSequence(f"the segment search spent its budget ({self.tried} pieces planned)",
+                                     reason="segment_budget")
         try:
             if refusal is not None:
                 raise refusal
@@ -264,7 +268,7 @@ class SegmentSearch:
             if len(beam) >= BEAM:
                 break
         for c in beam:
-            if time.perf_counter() > self.deadline:
+            if self.tried >= MAX_PIECE_PLANS or time.perf_counter() > self.deadline:
                 break
             j = c["j"]
             L = prefix[j]
