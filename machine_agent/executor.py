@@ -128,6 +128,8 @@ class Executor:
                 done = k + 1
                 self.controls.command(self.progress(done, {"layer": k, **tag}))
                 self._pause_point(done)
+            # layers after the last one with waypoints print nothing (a pointed top): the plan is done
+            done = max(done, int(prog.header.get("layer_count") or done))
             self.journal.append(job_id, "finished", done, token=token)
             return Outcome("done", done)
         except _Stop as s:

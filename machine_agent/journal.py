@@ -118,6 +118,9 @@ class Journal:
                     open_layer, last_sent = None, False
             elif e["kind"] in ("finished", "aborted", "interrupted"):
                 finished, reported = True, False
+                if e["kind"] == "finished" and e["layer"] is not None:
+                    # a finished run counts every layer of the plan (the last ones may print nothing)
+                    done.update(range(e["layer"]))
                 end = {"kind": e["kind"], "layer": e["layer"], "detail": e["detail"]}
         # a resumed run starts after the last completed layer, so "one past the highest" is the end
         return JobState(job_id, max(done) + 1 if done else 0, open_layer, finished, last_kind, token,

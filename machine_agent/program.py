@@ -105,6 +105,9 @@ def _validate(header: dict, cols: dict) -> UrProgram:
         raise ProgramRejected("program layers are not in ascending order")
     if np.any(e[~deposits(kind)] > 0):
         raise ProgramRejected("program extrudes on a non-printing move")
+    count = header.get("layer_count")
+    if count is not None and (not isinstance(count, int) or isinstance(count, bool) or count <= int(layer.max())):
+        raise ProgramRejected("layer_count must be an integer above every layer index of the program")
     segs = header.get("layer_segments")
     if segs is not None:
         if (not isinstance(segs, list) or len(segs) <= int(layer.max())

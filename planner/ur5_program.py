@@ -64,6 +64,9 @@ class Ur5Program:
     checks: dict
     #: spec §2b: the segment of each layer (index = layer), None for a one-segment plan
     layer_segments: list[int] | None = None
+    #: layers of the plan, with those that print nothing (a pointed top's last layers have no
+    #: waypoints: the program's last layer index is not the plan's)
+    layer_count: int | None = None
 
 
 def contact_frames(tp: Toolpath) -> np.ndarray:
@@ -262,7 +265,7 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
               "arm": path.report(tp.layer)}
     segs = [int(L.extras.get("segment", 0)) for L in layers] if segments else None
     return Ur5Program(tcp=tcp, flange=flange, q=path.q, toolpath=tp, calibration=cal, checks=checks,
-                      layer_segments=segs)
+                      layer_segments=segs, layer_count=len(layers))
 
 
 #: the viewer gets every waypoint's joints up to this many waypoints (else evenly spaced ones)
@@ -321,6 +324,8 @@ def write_ur5_program(prog: Ur5Program, out_dir: Path) -> Path:
             "note": "UR script poses are in metres: divide tcp[:3] by 1000 for movel/servol"}
     if prog.layer_segments is not None:
         head["layer_segments"] = list(prog.layer_segments)
+    if prog.layer_count is not None:
+        head["layer_count"] = int(prog.layer_count)
     out_dir = Path(out_dir)
     fmt = "json" if len(tp) <= JSON_MAX_WAYPOINTS else "npz"
     path = out_dir / f"ur5_program.{fmt}"

@@ -215,8 +215,12 @@ def test_a_plan_in_segments_printed_and_resumed_in_its_second_segment(svc, fake,
             assert r.status_code == 200, r.text
         j = _wait_job(svc, jid, lambda j: j["state"] in ("done", "aborted"), 400, (a2,))
         assert j["state"] == "done", a2.tail()
+        # every layer that prints something completed exactly once (the branches' pointed tops end in
+        # layers without waypoints; the job is done with all n layers all the same)
+        assert j["layers_done"] == n == prog.header["layer_count"]
         times = Journal(tmp_path / "journal.db").times_done(jid)
-        assert {k: v for k, v in times.items() if k != uncertain} == {k: 1 for k in range(n) if k != uncertain}
+        printing = [int(k) for k in prog.layers]
+        assert {k: v for k, v in times.items() if k != uncertain} == {k: 1 for k in printing if k != uncertain}
         claims = [e for e in Journal(tmp_path / "journal.db").entries(jid) if e["kind"] == "claimed"]
         assert [e["layer"] for e in claims] == [0, cut]
         assert "in segment" in a2.tail(200) and json.dumps(segs[cut]) in a2.tail(200)

@@ -51,3 +51,19 @@ def test_entries_survive_a_killed_process(tmp_path):
     assert p.returncode == -9
     st = Journal(tmp_path / "j.db").state("J")
     assert (st.layers_done, st.open_layer) == (1, 1)
+
+
+def test_a_finished_run_counts_the_plan_s_trailing_empty_layers_and_the_open_segment(tmp_path):
+    """A plan whose last layers print nothing (pointed tops, spec §2b branch pieces) is done with all
+    of them; the open layer's segment is what its layer_started entry said."""
+    j = Journal(tmp_path / "j.db")
+    j.append("J2", "claimed", token="t")
+    j.append("J2", "layer_started", 0, segment=0)
+    j.append("J2", "layer_done", 0)
+    j.append("J2", "layer_started", 1, segment=2)
+    st = j.state("J2")
+    assert (st.open_layer, st.open_segment) == (1, 2)
+    j.append("J2", "layer_done", 1)
+    j.append("J2", "finished", 4)                  # layers 2 and 3 had no waypoints
+    st = j.state("J2")
+    assert st.layers_done == 4 and st.open_layer is None and st.open_segment is None and st.finished
