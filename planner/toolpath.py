@@ -135,6 +135,32 @@ def _uncovered(material: BaseGeometry, levels: list[BaseGeometry], w1: float) ->
     return [p for g in pieces for p in shapely.get_parts(g) if isinstance(p, Polygon)]
 
 
+#: boundaries with more segments than this are searched through an STR-tree of their segments
+TREE_SEGMENTS = 256
+
+
+def boundary_distance(poly: Polygon, pts: np.ndarray) -> np.ndarray:
+    """Distance of each point (n, 2) to the polygon's boundary. GEOS measures a point against a
+    line by every segment, so n points against a boundary of m segments cost n·m (a gap-fill strip
+    round a branched part's section has thousands of each: minutes a layer); for a long boundary
+    the nearest segment comes from an STR-tree of its segments instead, with the same point-to-
+    segment distance, so the values are those of the direct call."""
+    pts = np.asarray(pts, float).reshape(-1, 2)
+    rings = [poly.exterior, *poly.interiors]
+    m = sum(len(r.coords) - 1 for r in rings)
+    if m <= TREE_SEGMENTS or len(pts) < 16:
+        return shapely.distance(shapely.points(pts), poly.boundary)
+    segs = []
+    for r in rings:
+        c = np.asarray(r.coords)
+        segs.append(np.stack([c[:-1], c[1:]], axis=1))
+    tree = shapely.STRtree(shapely.linestrings(np.concatenate(segs)))
+    (i_in, _), dist = tree.query_nearest(shapely.points(pts), return_distance=True, all_matches=False)
+    out = np.empty(len(pts))
+    out[i_in] = dist
+    return out
+
+
 def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray]]:
     """Open paths along the middle of a strip narrower than a bead, with the bead width at
     each point (twice the distance to the strip's edge, at most (1 + THIN)·w1: a bead squeezed a little wider).
@@ -166,7 +192,7 @@ def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray
     if not inside.any():
         return []
     rad = np.zeros(len(V))
-    rad[inside] = shapely.distance(shapely.points(V[inside]), strip.boundary)
+    rad[inside] = boundary_distance(strip, V[inside])
     rmax = float(rad.max())
     if rmax <= 0:
         return []
@@ -181,7 +207,7 @@ def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray
             xy = shapely.get_coordinates(line.simplify(PATH_SIMPLIFY * w1))
             if len(xy) < 2:
                 continue
-            r = shapely.distance(shapely.points(xy), strip.boundary)
+            r = boundary_distance(strip, xy)
             out.append((xy, np.minimum(2.0 * r, (1.0 + THIN) * w1)))
     if not out:
         # a blob about a bead across: one short stroke through its widest point along its long axis
