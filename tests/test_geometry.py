@@ -90,3 +90,16 @@ def test_cone_membership_and_closest_direction():
     m2 = np.array([[0.0, 0.0, -1.0]])
     empty = SupportCone.from_facets(np.vstack([m2, [[0, 0.999, -0.04]], [[0, -0.999, -0.04]]]), 10.0)
     assert empty.closest(z) is None or not empty.contains(empty.closest(z))
+
+
+def test_boundary_distance_through_the_segment_tree_equals_geos():
+    """The gap fill's distances to a long boundary (STR-tree of its segments) are GEOS's own."""
+    from shapely.geometry import Polygon
+
+    from planner.toolpath import TREE_SEGMENTS, boundary_distance
+    t = np.linspace(0, 12 * np.pi, 1500)
+    poly = Polygon(np.vstack([np.c_[t, np.sin(t) * 3 + 0.3], np.c_[t[::-1], np.sin(t[::-1]) * 3 - 0.3]])).buffer(0)
+    poly = poly.difference(shapely.Point(5.0, np.sin(5.0) * 3).buffer(0.1))
+    assert len(poly.exterior.coords) > TREE_SEGMENTS
+    pts = np.random.default_rng(3).uniform([0, -3], [38, 3], (3000, 2))
+    assert np.array_equal(boundary_distance(poly, pts), shapely.distance(shapely.points(pts), poly.boundary))
