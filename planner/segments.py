@@ -70,6 +70,8 @@ MAX_PIECE_PLANS = 24
 SEGMENT_BUDGET_S = 1800.0
 #: a candidate must leave at most this share of the unsplit piece's overhang (best single direction)
 MIN_GAIN = 0.25
+#: degrees of slack below α the score's single-direction proxy asks for
+PROXY_MARGIN_DEG = 5.0
 #: search effort of each piece's sequence (a share of planner.sequence.SEARCH_BUDGET)
 PIECE_EFFORT = 1.0
 #: a piece's sequence anticipates turns of up to this many layers' tilt (the whole part's search
@@ -195,6 +197,10 @@ class SegmentSearch:
         self.volume = float(part.volume)
         self.area = float(part.face_areas.sum())
         self.sin_a = math.sin(math.radians(params.overhang_angle - params.overhang_margin))
+        # the score's 3-axis proxy asks for PROXY_MARGIN_DEG of slack: a piece whose only direction
+        # sits exactly on the limit for two faces at once (a ceiling half and its cut wall at 45°)
+        # is not one a sequence reaches in practice, and planning it only costs time
+        self.sin_proxy = math.sin(math.radians(params.overhang_angle - params.overhang_margin - PROXY_MARGIN_DEG))
         self.tried = 0
         self.log: list[dict] = []
         self.samples = skeleton_samples or params.skeleton_samples
@@ -406,7 +412,7 @@ class SegmentSearch:
         keep = lift.max(axis=1) > self.params.plate_contact
         fn, ar = piece.face_normals[keep], piece.area_faces[keep]
         D = self._dirs(n)
-        over = (fn @ D.T) < -self.sin_a
+        over = (fn @ D.T) < -self.sin_proxy
         return float((ar[:, None] * over).sum(axis=0).min())
 
 
