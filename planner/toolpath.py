@@ -244,19 +244,32 @@ def order_loops(loops: list[np.ndarray], start_xy: np.ndarray
     Returns the oriented loops, each one's index in ``loops``, whether it was reversed, and
     the vertex a closed loop now starts at (per-point data must be rotated the same way).
     """
-    todo = list(range(len(loops)))
+    n = len(loops)
     closed = [len(lp) > 2 and np.array_equal(lp[0], lp[-1]) for lp in loops]
     here = np.asarray(start_xy, float)
     out, order, flipped, shifts = [], [], [], []
-    while todo:
-        best = None
-        for j in todo:                      # a few loops per layer: the search is vectorised per loop
-            cand = loops[j][:-1] if closed[j] else loops[j][[0, -1]]
-            d2 = np.einsum("ij,ij->i", cand - here, cand - here)
-            k = int(np.argmin(d2))
-            if best is None or d2[k] < best[0]:
-                best = (d2[k], j, k)
-        _, j, k = best
+    if n == 0:
+        return out, order, flipped, shifts
+    # every loop's entry candidates (a closed loop's vertices, an open path's two ends) in one
+    # array, in loop order then vertex order: the first minimum of the distances is the loop the
+    # per-loop search picked (lowest index among equals, then its first nearest vertex); a
+    # branched part's layer holds thousands of loops, and a Python loop over them per step was
+    # quadratic in Python
+    cands = [loops[j][:-1] if closed[j] else loops[j][[0, -1]] for j in range(n)]
+    P = np.vstack(cands)
+    owner = np.repeat(np.arange(n), [len(c) for c in cands])
+    local = np.concatenate([np.arange(len(c)) for c in cands])
+    alive = np.ones(len(P), bool)
+    left = n
+    while left:
+        if alive.sum() < 0.5 * len(P) and len(P) > 64:        # drop the loops done (keeps the order)
+            P, owner, local = P[alive], owner[alive], local[alive]
+            alive = np.ones(len(P), bool)
+        d = P - here
+        d2 = np.einsum("ij,ij->i", d, d)
+        d2[~alive] = np.inf
+        i = int(np.argmin(d2))
+        j, k = int(owner[i]), int(local[i])
         if closed[j]:
             ring = loops[j][:-1]
             path = np.vstack([ring[k:], ring[:k], ring[k:k + 1]])
@@ -270,7 +283,8 @@ def order_loops(loops: list[np.ndarray], start_xy: np.ndarray
         flipped.append(rev)
         shifts.append(k)
         here = path[-1]
-        todo.remove(j)
+        alive[owner == j] = False
+        left -= 1
     return out, order, flipped, shifts
 
 

@@ -103,3 +103,57 @@ def test_boundary_distance_through_the_segment_tree_equals_geos():
     assert len(poly.exterior.coords) > TREE_SEGMENTS
     pts = np.random.default_rng(3).uniform([0, -3], [38, 3], (3000, 2))
     assert np.array_equal(boundary_distance(poly, pts), shapely.distance(shapely.points(pts), poly.boundary))
+
+
+def _order_loops_reference(loops, start_xy):
+    """The nearest-first search loop by loop (what planner.toolpath.order_loops did before it was
+    vectorised): the oracle of the test below."""
+    todo = list(range(len(loops)))
+    closed = [len(lp) > 2 and np.array_equal(lp[0], lp[-1]) for lp in loops]
+    here = np.asarray(start_xy, float)
+    order, flipped, shifts = [], [], []
+    while todo:
+        best = None
+        for j in todo:
+            cand = loops[j][:-1] if closed[j] else loops[j][[0, -1]]
+            d2 = np.einsum("ij,ij->i", cand - here, cand - here)
+            k = int(np.argmin(d2))
+            if best is None or d2[k] < best[0]:
+                best = (d2[k], j, k)
+        _, j, k = best
+        if closed[j]:
+            ring = loops[j][:-1]
+            here, rev = ring[k], False
+        else:
+            rev = k == 1
+            here, k = (loops[j][0] if rev else loops[j][-1]), 0
+        order.append(j)
+        flipped.append(rev)
+        shifts.append(k)
+        todo.remove(j)
+    return order, flipped, shifts
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_order_loops_is_the_nearest_first_search(seed):
+    """Vectorised over all loops at once, the order (ties included) is the loop-by-loop search's."""
+    from planner.toolpath import order_loops
+    rng = np.random.default_rng(seed)
+    loops = []
+    for _ in range(int(rng.integers(1, 300))):
+        c, m = rng.uniform(0, 50, 2), int(rng.integers(2, 25))
+        if rng.random() < 0.6:
+            a = np.linspace(0, 2 * np.pi, m + 1)[:-1]
+            ring = np.round(c + rng.uniform(0.2, 3) * np.c_[np.cos(a), np.sin(a)], 1 if seed % 2 else 6)
+            loops.append(np.vstack([ring, ring[:1]]))
+        else:
+            loops.append(np.round(c + np.cumsum(rng.normal(0, 1, (m, 2)), axis=0), 1 if seed % 2 else 6))
+    start = rng.uniform(0, 50, 2)
+    out, order, flipped, shifts = order_loops(loops, start)
+    assert (order, flipped, shifts) == _order_loops_reference(loops, start)
+    for path, j, rev, k in zip(out, order, flipped, shifts):
+        lp = loops[j]
+        if len(lp) > 2 and np.array_equal(lp[0], lp[-1]):
+            assert np.array_equal(path[0], lp[k]) and np.array_equal(path[0], path[-1])
+        else:
+            assert np.array_equal(path, lp[::-1] if rev else lp)
