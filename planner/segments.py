@@ -47,7 +47,7 @@ from .frames import plane_frame
 from .params import PlanParams
 from .part import Part
 from .section import PolygonWithHoles
-from .sequence import Layer, plan_sequence
+from .sequence import REACH_SHARE, Layer, plan_sequence
 from .skeleton import Skeleton, extract_skeleton
 from .verify import verify_layers
 
@@ -335,6 +335,9 @@ class SegmentSearch:
             for sep, pieces in opts:
                 if any(p.volume < MIN_PIECE_SHARE * self.volume for p in pieces):
                     continue
+                # every piece stands on the cut (a piece parted off above it would start in the air)
+                if any(float(((p.vertices - L.origin) @ n).min()) > self.params.plate_contact for p in pieces):
+                    continue
                 rem = sum(self._proxy(p, L) for p in pieces)
                 score = rem + SEGMENT_CHARGE * self.area * (1 + len(pieces))
                 out.append(dict(j=j, below=below_m, pieces=pieces, score=score, sep=sep, summary={
@@ -406,14 +409,27 @@ class SegmentSearch:
         return self._dirs_cache[key]
 
     def _proxy(self, piece: trimesh.Trimesh, L: Layer) -> float:
-        """Overhang area (mm²) of a piece in its best single build direction from the cut."""
+        """Overhang area (mm²) of a piece in its best single build direction from the cut.
+
+        A direction tilted θ from the cut's normal serves a facet that overhangs the cut's normal
+        only if the layers can have turned by θ when they reach it: about δ a layer (δ the
+        look-ahead's per-layer turn, REACH_SHARE · atan((k_max − k_min) / span), span the piece's
+        width), so by height h above the cut at most (h / k̄) · δ, k̄ the mean of the band."""
         n = L.normal / np.linalg.norm(L.normal)
         lift = (piece.vertices[piece.faces] - L.origin) @ n
         keep = lift.max(axis=1) > self.params.plate_contact
         fn, ar = piece.face_normals[keep], piece.area_faces[keep]
+        h = lift[keep].mean(axis=1)
         D = self._dirs(n)
         over = (fn @ D.T) < -self.sin_proxy
-        return float((ar[:, None] * over).sum(axis=0).min())
+        u, v = plane_frame(n)
+        span = max(float(np.ptp(piece.vertices @ u)), float(np.ptp(piece.vertices @ v)), 1e-6)
+        k_lo, k_hi = self.params.k_min, self.params.k_max
+        delta = REACH_SHARE * math.atan2(k_hi - k_lo, span)
+        reach = h / (0.5 * (k_lo + k_hi)) * delta                       # radians, per facet
+        tilt = np.arccos(np.clip(D @ n, -1.0, 1.0))                     # radians, per direction
+        late = (fn @ n < -self.sin_proxy)[:, None] & (tilt[None, :] > reach[:, None])
+        return float((ar[:, None] * (over | late)).sum(axis=0).min())
 
 
 #: region points this close (mm) to a separating plane are on the wall two pieces share
