@@ -99,7 +99,8 @@ class Segment:
     host: Part
     to_plate: np.ndarray
     layers: list[Layer]
-    skeleton: Skeleton
+    #: the skeleton its sequence was planned with; None for a segment cut from a refused sequence
+    skeleton: Skeleton | None
     info: dict = field(default_factory=dict)
 
 
@@ -109,10 +110,6 @@ class SegmentPlan:
     stats: dict
     #: print order: (segment index, layer index within the segment)
     order: list[tuple[int, int]] = field(default_factory=list)
-
-
-class SegmentSearchFailed(InfeasibleSequence):
-    """No decomposition found: carries the first refusal's details."""
 
 
 # ---------------------------------------------------------------- frames and meshes
@@ -283,7 +280,7 @@ class SegmentSearch:
                      f"cut on layer {j} of {len(prefix)}, {len(c['pieces'])} pieces above")
             parent = dict(mesh=_moved(below, Minv), part=part_of(below), host=part_own, M=M,
                           base=(np.asarray(base_o, float), np.asarray(base_n, float)),
-                          layers=prefix[:j + 1], skeleton=None, children_of=None)
+                          layers=prefix[:j + 1], skeleton=None)
             bo = _apply(Minv, L.origin[None])[0]
             bn = Minv[:3, :3] @ L.normal
             try:
@@ -450,7 +447,7 @@ def interleave(orders: list[list], base_o, base_n, sep) -> list:
     def key(item):
         rec, m = item
         L = rec["layers"][m]
-        Minv = np.linalg.inv(rec["M"])
+        Minv = rec.setdefault("Minv", np.linalg.inv(rec["M"]))
         pts = np.vstack([np.vstack([p["outer"]] + p["holes"]) for p in L.region_3d()]) if L.polygons else np.zeros((1, 3))
         P = _apply(Minv, pts)
         h = (P - base_o) @ bn
@@ -496,12 +493,9 @@ def plan_segments(part: Part, params: PlanParams, progress=None, budget_s: float
         index_of[id(r)] = k
     for k, r in enumerate(recs):
         parent = r.get("parent_rec")
-        sk = r["skeleton"]
-        if sk is None:
-            sk = extract_skeleton(r["part"], samples=params.skeleton_samples, seed=params.seed)
         segs.append(Segment(index=k, parent=None if parent is None else index_of[id(parent)],
                             base_origin=r["base"][0], base_normal=r["base"][1], mesh=r["mesh"], part=r["part"],
-                            host=r["host"], to_plate=np.linalg.inv(r["M"]), layers=r["layers"], skeleton=sk))
+                            host=r["host"], to_plate=np.linalg.inv(r["M"]), layers=r["layers"], skeleton=r["skeleton"]))
     stats = {"segments": len(segs), "pieces_planned": search.tried, "seconds": round(time.perf_counter() - t0, 3),
              "search": search.log}
     return SegmentPlan(segs, stats, [(index_of[id(r)], m) for r, m in order])

@@ -35,7 +35,7 @@ from shapely.geometry.polygon import orient
 
 from .frames import plane_frame
 from .params import PlanParams
-from .sequence import Layer
+from .sequence import Layer, base_plane
 from .toolpath_model import Move, Toolpath
 
 #: a jump between loops up to this many bead widths is a travel on the plane
@@ -387,7 +387,6 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
     hop = min(HOP, c)
     vp, vt = params.print_speed, params.travel_speed
     b = _Builder()
-    prev_o, prev_n = np.zeros(3), np.array([0.0, 0.0, 1.0])
     here3: np.ndarray | None = None
     last_i = -1
     top_z = 0.0                       # the highest printed point so far (plate frame)
@@ -398,8 +397,7 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
     jump_support = 1.2 * w1 / params.support_density
     for i, (L, ll) in enumerate(zip(layers, loops)):
         n, o = L.normal, L.origin
-        if "base" in L.extras:                       # a segment's first layer lies on its base (spec §2b)
-            prev_o, prev_n = (np.asarray(x, float) for x in L.extras["base"])
+        prev_o, prev_n = base_plane(layers, i)       # the layer below, or a segment's base (spec §2b)
         u, v = plane_frame(n)
         lift = lambda xy: o + xy[:, :1] * u + xy[:, 1:2] * v
         stats["loops"] += len(ll.loops)
@@ -407,7 +405,6 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
         sup = support[i] if support is not None else []
         if not ll.loops and not sup:
             stats["layers_without_material"] += 1
-            prev_o, prev_n = o, n
             continue
         start_xy = np.zeros(2) if here3 is None else np.array([(here3 - o) @ u, (here3 - o) @ v])
         if ll.loops:
@@ -476,7 +473,6 @@ def assemble_toolpath(layers: list[Layer], loops: list[LayerLoops], params: Plan
             b.add(pts[1:], n, i, kinds[j], k[1:], vp, e, w[1:])
             here = pts[-1]
         here3, last_i = here, i
-        prev_o, prev_n = o, n
         top_z = max(top_z, float(max(lift(r)[:, 2].max() for r in ordered)))
         if progress is not None and (i % 20 == 0 or i == len(layers) - 1):
             progress((i + 1) / len(layers), f"layer {i + 1}/{len(layers)}: moves")
