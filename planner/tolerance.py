@@ -22,6 +22,7 @@ import numpy as np
 import shapely
 from scipy.sparse import coo_matrix, csr_matrix
 from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
 
 from .frames import plane_frame
 from .part import Part
@@ -61,9 +62,22 @@ def grow(part: Part, seeds: np.ndarray, member: np.ndarray, limit: int | None = 
     return seen
 
 
+#: a patch of more facets than this is first tested on windows of this many neighbouring facets
+WINDOW = 384
+#: how many windows (spread over the patch) are tried before the whole patch is united
+WINDOWS = 8
+
+
 def patch_is_narrow(tri: np.ndarray, normals: np.ndarray, feature: float) -> bool:
     """True when the patch ``tri`` (k, 3, 3), deposited under layer normals ``normals`` (k, 3),
-    holds no disc of diameter ``feature`` in its projection (see the module's docstring)."""
+    holds no disc of diameter ``feature`` in its projection (see the module's docstring).
+
+    Uniting every projected facet costs O(k log k) in GEOS and dominated whole plans when a
+    patch held tens of thousands of facets (the underside of a lying column). Erosion is
+    monotone, so a part of the patch that holds the disc decides "not narrow" for the whole
+    patch: one facet whose incircle is wider than the disc, then windows of the facets nearest
+    a few spread seeds, all in the whole patch's projection. Only a patch none of these decides
+    is united in full, exactly as before."""
     if feature <= 0:
         return False
     ref = normals[0] / np.linalg.norm(normals[0])
@@ -75,10 +89,26 @@ def patch_is_narrow(tri: np.ndarray, normals: np.ndarray, feature: float) -> boo
     ext = xy.reshape(-1, 2)
     if np.ptp(ext, axis=0).min() < feature:
         return True
+    # one facet holds the disc when its incircle (radius 2·area / perimeter) is wider, with a
+    # margin that keeps GEOS's eroded triangle clear of round-off
+    e = xy[:, [1, 2, 0]] - xy
+    per = np.linalg.norm(e, axis=2).sum(axis=1)
+    area2 = np.abs(e[:, 0, 0] * e[:, 2, 1] - e[:, 0, 1] * e[:, 2, 0])
+    if (area2 > 0.5 * feature * (1 + 1e-6) * per + 1e-12).any():
+        return False
     polys = shapely.polygons(np.concatenate([xy, xy[:, :1]], axis=1))
-    polys = polys[shapely.area(polys) > 0]
+    keep = shapely.area(polys) > 0
+    polys, cen = polys[keep], xy.mean(axis=1)[keep]
     if not len(polys):
         return True
+    if len(polys) > WINDOW:
+        tree = cKDTree(cen)
+        seeds = np.unique(np.linspace(0, len(cen) - 1, WINDOWS).round().astype(np.int64))
+        _, near = tree.query(cen[seeds], k=WINDOW)
+        for idx in near:
+            part = shapely.union_all(shapely.make_valid(polys[idx]))
+            if not part.buffer(-0.5 * feature).is_empty:
+                return False
     region = shapely.union_all(shapely.make_valid(polys))
     return bool(region.buffer(-0.5 * feature).is_empty)
 

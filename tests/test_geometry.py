@@ -157,3 +157,44 @@ def test_order_loops_is_the_nearest_first_search(seed):
             assert np.array_equal(path[0], lp[k]) and np.array_equal(path[0], path[-1])
         else:
             assert np.array_equal(path, lp[::-1] if rev else lp)
+
+
+def _full_union_narrow(tri, normals, feature):
+    """The feature rule as tools/check_plan.py applies it: every projected facet united."""
+    from planner.frames import plane_frame
+    ref = normals[0] / np.linalg.norm(normals[0])
+    u, v = plane_frame(ref)
+    h = ((tri - tri[0, 0]) @ ref) / (normals @ ref)[:, None]
+    p = tri - h[:, :, None] * normals[:, None, :]
+    xy = np.stack([p @ u, p @ v], axis=-1)
+    polys = shapely.polygons(np.concatenate([xy, xy[:, :1]], axis=1))
+    polys = polys[shapely.area(polys) > 0]
+    return bool(shapely.union_all(shapely.make_valid(polys)).buffer(-0.5 * feature).is_empty)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_patch_is_narrow_decides_like_the_full_union(seed):
+    """The windows and the incircle test only ever answer "not narrow" early; on strips of
+    every width around the feature, fine and coarse, tilted and not, the verdict is the full
+    union's (the checker's)."""
+    from planner.tolerance import WINDOW, patch_is_narrow
+    rng = np.random.default_rng(seed)
+    feature = 0.1
+    for width in (0.04, 0.09, 0.11, 0.3, 2.0):
+        for cells in (3, 40):                          # coarse facets, then far more than a window
+            xs = np.linspace(0.0, 12.0, 4 * cells + 1)
+            ys = np.linspace(0.0, width, cells // 3 + 2)
+            gx, gy = np.meshgrid(xs, ys, indexing="ij")
+            pts = np.column_stack([gx.ravel(), gy.ravel(), np.zeros(gx.size)])
+            pts[:, :2] += rng.normal(0, 1e-4, (len(pts), 2)) * [1, 0]
+            ny = len(ys)
+            q = np.arange(len(xs) - 1)[:, None] * ny + np.arange(ny - 1)[None, :]
+            q = q.ravel()
+            faces = np.r_[np.column_stack([q, q + ny, q + 1]), np.column_stack([q + 1, q + ny, q + ny + 1])]
+            tri = pts[faces]
+            tilt = rng.uniform(0, 0.4)
+            n = np.array([math.sin(tilt), 0.0, -math.cos(tilt)])
+            normals = np.repeat(n[None, :], len(tri), axis=0)
+            if cells == 40:
+                assert len(tri) > WINDOW
+            assert patch_is_narrow(tri, normals, feature) == _full_union_narrow(tri, normals, feature), (width, cells)
