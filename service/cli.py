@@ -25,14 +25,25 @@ def _progress_printer(stream=sys.stderr):
 def cmd_plan(args) -> int:
     from planner.errors import PlanError
     from planner.machine_config import MachineConfig
+    from planner.parallel import default_jobs, local_loops_mapper
     from planner.params import PlanParams
     from planner.pipeline import plan_file
 
     try:
+        jobs = args.jobs if args.jobs is not None else default_jobs()
+    except ValueError as exc:
+        jobs, why = 0, str(exc)
+    else:
+        why = f"--jobs must be at least 1, got {jobs}"
+    if jobs < 1:
+        sys.stderr.write(f"hollowprint plan: error [bad_option]: {why}\n")
+        return 2
+    try:
         params = PlanParams.from_cli(args.param or [], args.params)
         machine = MachineConfig.from_file(args.machine)
-        res = plan_file(args.mesh, args.out, params, progress=None if args.quiet else _progress_printer(),
-                        machine=machine)
+        with local_loops_mapper(jobs) as mapper:
+            res = plan_file(args.mesh, args.out, params, progress=None if args.quiet else _progress_printer(),
+                            machine=machine, loops_mapper=mapper)
     except PlanError as exc:
         sys.stderr.write(f"hollowprint plan: error [{exc.code}]: {exc.message}\n")
         return 2 if exc.user_error else 3
@@ -244,6 +255,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--machine", metavar="FILE",
                    help="a JSON machine configuration (A/C machine, UR5 calibration, nozzle model); "
                         "see planner/machine_config.py for the fields")
+    p.add_argument("-j", "--jobs", type=int, metavar="N",
+                   help="processes for the toolpath's per-layer loops (default: HOLLOWPRINT_PLAN_JOBS, else the "
+                        "cores available, at most 4; 1 computes them in this process). The plan is the same "
+                        "byte for byte whatever N")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
     p.set_defaults(func=cmd_plan)
     i = sub.add_parser("inspect", help="summarise a plan folder")

@@ -165,17 +165,45 @@ def test_plain_wkb_is_accepted_as_floating_precision():
 def test_plan_file_with_mapper_writes_identical_artefacts(fanned, sequential_dir):
     res, out, _, calls = fanned
     assert calls == [(len(res.layers), W1)]
-    names = sorted(p.name for p in Path(sequential_dir).iterdir())
+    assert_same_plan_dir(out, Path(sequential_dir))
+
+
+def assert_same_plan_dir(out: Path, want: Path) -> None:
+    """Every artefact byte for byte, the report but for its timings."""
+    names = sorted(p.name for p in want.iterdir())
     assert names == sorted(p.name for p in out.iterdir())
     assert "program.gcode" in names and any(n.startswith("toolpath.") for n in names)
     for name in names:
-        a, b = (Path(sequential_dir) / name).read_bytes(), (out / name).read_bytes()
+        a, b = (want / name).read_bytes(), (out / name).read_bytes()
         if name == "report.json":
             ja, jb = json.loads(a), json.loads(b)
             assert ja.pop("timings").keys() == jb.pop("timings").keys()
             assert ja == jb
         else:
             assert a == b, name
+
+
+def test_cli_plan_on_local_processes_writes_identical_artefacts(column, sequential_dir, tmp_path, capsys):
+    """``hollowprint plan --jobs 2``: the loops on two local processes (planner.parallel), the
+    artefacts those of the sequential plan; a bad --jobs is a usage error, not a crash."""
+    from service.cli import build_parser
+    args = build_parser().parse_args(["plan", str(column), "--out", str(tmp_path / "p"), "--jobs", "2", "-q"])
+    assert args.func(args) == 0
+    assert_same_plan_dir(tmp_path / "p", Path(sequential_dir))
+    args = build_parser().parse_args(["plan", str(column), "--out", str(tmp_path / "q"), "--jobs", "0"])
+    assert args.func(args) == 2
+    assert "--jobs must be at least 1" in capsys.readouterr().err
+
+
+def test_default_jobs_reads_the_environment(monkeypatch):
+    from planner.parallel import default_jobs
+    monkeypatch.setenv("HOLLOWPRINT_PLAN_JOBS", "3")
+    assert default_jobs() == 3
+    monkeypatch.setenv("HOLLOWPRINT_PLAN_JOBS", "many")
+    with pytest.raises(ValueError, match="whole number"):
+        default_jobs()
+    monkeypatch.delenv("HOLLOWPRINT_PLAN_JOBS")
+    assert 1 <= default_jobs() <= 4
 
 
 def test_toolpath_progress_rises_to_one(fanned, stages):

@@ -1,0 +1,70 @@
+"""Both cores for a plan run outside the service: the toolpath's per-layer loops in local processes.
+
+The service fans the toolpath stage's loops out over its workers (:mod:`worker.fanout`); a plan
+run by ``hollowprint plan`` (or a benchmark) had only its own process. :func:`local_loops_mapper`
+gives :func:`planner.pipeline.plan_file` a ``loops_mapper`` that sends layer ranges to a small
+process pool through the same exact encoding (:mod:`planner.fanout`: WKB with the precision
+grid, loops bit for bit), so the plan is byte-identical to a sequential one.
+
+The pool is started when the loops are asked for (after the hollowing, so a refused plan never
+starts it) and shut down with the context. It is not used where processes cannot have children
+(a daemonic Celery pool process): there ``jobs`` must stay 1.
+"""
+from __future__ import annotations
+
+import math
+import multiprocessing as mp
+import os
+from collections.abc import Iterator
+from concurrent.futures import ProcessPoolExecutor
+from contextlib import contextmanager
+
+from .fanout import chunked_mapper
+
+#: fewer layers than this are computed here: the pool's start-up and the encoding cost more
+MIN_LAYERS = 24
+#: chunks per worker: enough for a balanced load (layers differ a lot in work), few enough that
+#: each chunk's encoding overhead stays small
+CHUNKS_PER_JOB = 6
+
+
+def default_jobs() -> int:
+    """``HOLLOWPRINT_PLAN_JOBS`` if set, else the cores this process may use (at most 4)."""
+    env = os.environ.get("HOLLOWPRINT_PLAN_JOBS", "").strip()
+    if env:
+        try:
+            return max(1, int(env))
+        except ValueError:
+            raise ValueError(f"HOLLOWPRINT_PLAN_JOBS must be a whole number, got {env!r}") from None
+    try:
+        n = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        n = os.cpu_count() or 1
+    return max(1, min(4, n))
+
+
+@contextmanager
+def local_loops_mapper(jobs: int) -> Iterator:
+    """A ``loops_mapper`` for :func:`planner.pipeline.plan_file` over ``jobs`` local processes,
+    or None for ``jobs <= 1`` (plan_file then computes the loops in its own process)."""
+    if jobs <= 1:
+        yield None
+        return
+    state: dict = {}
+
+    def mapper(materials, w1, progress=None):
+        n = len(materials)
+        if n < MIN_LAYERS:
+            return chunked_mapper(max(1, n))(materials, w1, progress)
+        if "pool" not in state:
+            method = "fork" if "fork" in mp.get_all_start_methods() else "spawn"
+            state["pool"] = ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context(method))
+        chunk = max(1, math.ceil(n / (jobs * CHUNKS_PER_JOB)))
+        return chunked_mapper(chunk, state["pool"].map)(materials, w1, progress)
+
+    try:
+        yield mapper
+    finally:
+        pool = state.get("pool")
+        if pool is not None:
+            pool.shutdown(wait=True, cancel_futures=True)
