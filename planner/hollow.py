@@ -30,6 +30,7 @@ kept), and the hollow is what is left.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -316,41 +317,84 @@ def _inverse_affine(m: list[float]) -> list[float]:
     return [A[0, 0], A[0, 1], A[1, 0], A[1, 1], t[0], t[1]]
 
 
-def slab_surface(part: Part, layers: list[Layer], i: int, wall: float) -> BaseGeometry:
-    """The real surface inside layer i's slab (between the plane below and its own plane),
-    projected along n_i onto the layer's plane and grown by ``wall`` (2-D, layer i's frame).
-
-    A hollow prism must keep this far from every facet it could reach between the two planes —
-    the outer surface leaning inwards, or a slit or ceiling that lies between them."""
+def slab_projection(part: Part, layers: list[Layer], i: int) -> np.ndarray:
+    """The real facets inside layer i's slab (between the plane below and its own plane),
+    projected along n_i onto the layer's plane: (m, 3, 2) corners in layer i's frame, mm."""
     L = layers[i]
     o0, n0 = (layers[i - 1].origin, layers[i - 1].normal) if i > 0 else (np.zeros(3), np.array([0.0, 0.0, 1.0]))
     s0 = (part.vertices - o0) @ n0
     s1 = (part.vertices - L.origin) @ L.normal
     f = part.faces[part.real_faces]
     inside = (s0[f].max(axis=1) > 0) & (s1[f].min(axis=1) < 0)
-    if not inside.any():
-        return EMPTY
     tri = part.vertices[f[inside]]                                   # (m, 3, 3)
     u, v = plane_frame(L.normal)
     d = tri - L.origin
-    xy = np.stack([d @ u, d @ v], axis=-1)                           # orthogonal projection along n
-    polys = shapely.polygons(np.concatenate([xy, xy[:, :1]], axis=1))
-    edges = shapely.linestrings(np.concatenate([xy, xy[:, :1]], axis=1))
-    g = shapely.union_all(np.concatenate([polys[shapely.area(polys) > 1e-12], edges]))
+    return np.stack([d @ u, d @ v], axis=-1)                         # orthogonal projection along n
+
+
+def slab_band(xy: np.ndarray, wall: float) -> BaseGeometry:
+    """The projected slab facets ``xy`` (m, 3, 2) united and grown by ``wall`` (mm).
+
+    A facet seen edge-on (zero projected area) is its outline; the others are their triangles,
+    whose outlines they contain (uniting those outlines as lines too cost GEOS half the time
+    for the same region)."""
+    if not len(xy):
+        return EMPTY
+    rings = np.concatenate([xy, xy[:, :1]], axis=1)
+    polys = shapely.polygons(rings)
+    flat = shapely.area(polys) <= 1e-12
+    g = shapely.union_all(np.concatenate([polys[~flat], shapely.linestrings(rings[flat])]))
     return _polygonal(g.buffer(wall, quad_segs=QUAD_SEGS))
 
 
-def containment(secs: list[_Section], layers: list[Layer], i: int, wall: float, part: Part | None = None
-                ) -> BaseGeometry:
+def slab_surface(part: Part, layers: list[Layer], i: int, wall: float) -> BaseGeometry:
+    """The real surface inside layer i's slab (between the plane below and its own plane),
+    projected along n_i onto the layer's plane and grown by ``wall`` (2-D, layer i's frame).
+
+    A hollow prism must keep this far from every facet it could reach between the two planes —
+    the outer surface leaning inwards, or a slit or ceiling that lies between them."""
+    return slab_band(slab_projection(part, layers, i), wall)
+
+
+def _bands_chunk(xys: list[np.ndarray], wall: float) -> list[bytes]:
+    """Worker side of :func:`slab_bands`: the bands of a range of layers as WKB (exact
+    coordinates; the bands carry no precision grid)."""
+    return [shapely.to_wkb(slab_band(xy, wall)) for xy in xys]
+
+
+#: layers per task when the slab bands are computed over a process pool
+BAND_CHUNK = 8
+
+
+def slab_bands(part: Part, layers: list[Layer], which: list[int], wall: float,
+               map_fn: Callable | None = None) -> dict[int, BaseGeometry]:
+    """:func:`slab_surface` of the layers ``which``, through ``map_fn(fn, chunks, walls)`` (an
+    executor's ``map``; the projections are sent, WKB comes back: the same geometries as here)."""
+    xys = [slab_projection(part, layers, i) for i in which]
+    if map_fn is None:
+        return {i: slab_band(xy, wall) for i, xy in zip(which, xys)}
+    chunks = [xys[a:a + BAND_CHUNK] for a in range(0, len(xys), BAND_CHUNK)]
+    out: dict[int, BaseGeometry] = {}
+    k = 0
+    for res in map_fn(_bands_chunk, chunks, [float(wall)] * len(chunks)):
+        for wkb in res:
+            out[which[k]] = shapely.from_wkb(wkb)
+            k += 1
+    return out
+
+
+def containment(secs: list[_Section], layers: list[Layer], i: int, wall: float, part: Part | None = None,
+                band: BaseGeometry | None = None) -> BaseGeometry:
     """C_i: where layer i's hollow may lie so that its prism stays inside the part — under the
     region of the layer above and over the region of the layer below, each less a wall of
     ``wall`` mm along their real boundaries, and ``wall`` away from every real facet inside
-    the slab (:func:`slab_surface`) (2-D, layer i's frame)."""
+    the slab (:func:`slab_surface`, or ``band`` when it was computed already) (2-D, layer i's
+    frame)."""
     C = secs[i].region
-    if part is not None:
+    if band is None and part is not None:
         band = slab_surface(part, layers, i, wall)
-        if not band.is_empty:
-            C = _diff(C, band)
+    if band is not None and not band.is_empty:
+        C = _diff(C, band)
     if i + 1 < len(layers):
         up = secs[i + 1].inner(wall)
         up = affinity.affine_transform(up, projection_affine(layers[i + 1], layers[i].origin, layers[i].normal))
@@ -385,8 +429,12 @@ def shell_counts(layers: list[Layer], shell: float, closed: bool) -> tuple[int, 
     return min(floor, len(layers)), min(roof, len(layers))
 
 
-def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> HollowResult:
-    """Top-down support-free hollowing of a layer sequence (see the module docstring)."""
+def hollow_layers(part: Part, layers: list[Layer], params: PlanParams, map_fn: Callable | None = None
+                  ) -> HollowResult:
+    """Top-down support-free hollowing of a layer sequence (see the module docstring).
+
+    ``map_fn`` (an executor's ``map``), if given, computes the layers' slab bands
+    (:func:`slab_bands`, independent per layer) on its workers first; the result is the same."""
     mode = params.hollow_mode
     closed = not bool(part.virtual.any())
     sin_a = math.sin(math.radians(params.overhang_angle))
@@ -405,6 +453,9 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> Hollow
             f"{floor} + {roof} layers of the {n} (the part is at least {height:.2f} mm thick along its build "
             "directions): printed solid")
         mode = "solid"
+    bands = None
+    if map_fn is not None and mode != "solid":
+        bands = slab_bands(part, layers, list(range(floor, n - roof)), l_low, map_fn)
     out: list[HollowLayer | None] = [None] * n
     gam = EMPTY              # Γ_r of the layer above, in the current layer's frame
     r_up = 0.0               # the relaxation r of the layer above (that Γ_r was shrunk by)
@@ -423,7 +474,7 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams) -> Hollow
         H = EMPTY
         if not solid:
             sec = secs[i]
-            C = containment(secs, layers, i, l_low, part)
+            C = containment(secs, layers, i, l_low, part, band=None if bands is None else bands[i])
             l_up = inradius(R) if sec.virtual.is_empty else sec.size
             offset, H = paper_offset(lambda l: _drop_dust(_isect(sec.uniform(l), C)),
                                      gam, r_up, l_low, l_up,

@@ -1,13 +1,14 @@
-"""Both cores for a plan run outside the service: the toolpath's per-layer loops in local processes.
+"""Both cores for a plan run outside the service: per-layer work in local processes.
 
 The service fans the toolpath stage's loops out over its workers (:mod:`worker.fanout`); a plan
-run by ``hollowprint plan`` (or a benchmark) had only its own process. :func:`local_loops_mapper`
-gives :func:`planner.pipeline.plan_file` a ``loops_mapper`` that sends layer ranges to a small
+run by ``hollowprint plan`` (or a benchmark) had only its own process. :func:`local_pool` gives
+:func:`planner.pipeline.plan_file` a ``loops_mapper`` that sends layer ranges to a small
 process pool through the same exact encoding (:mod:`planner.fanout`: WKB with the precision
 grid, loops bit for bit), so the plan is byte-identical to a sequential one.
 
-The pool is started when the loops are asked for (after the hollowing, so a refused plan never
-starts it) and shut down with the context. It is not used where processes cannot have children
+The hollowing's slab bands (:func:`planner.hollow.slab_bands`) go through the same pool. The
+pool is started when work is first sent to it (a refused plan never starts it) and shut down
+with the context. It is not used where processes cannot have children
 (a daemonic Celery pool process): there ``jobs`` must stay 1.
 """
 from __future__ import annotations
@@ -43,28 +44,43 @@ def default_jobs() -> int:
     return max(1, min(4, n))
 
 
-@contextmanager
-def local_loops_mapper(jobs: int) -> Iterator:
-    """A ``loops_mapper`` for :func:`planner.pipeline.plan_file` over ``jobs`` local processes,
-    or None for ``jobs <= 1`` (plan_file then computes the loops in its own process)."""
-    if jobs <= 1:
-        yield None
-        return
-    state: dict = {}
+class LocalPool:
+    """A process pool started on first use: ``map`` for per-layer work that ships its own inputs
+    (the hollowing's slab bands), ``loops_mapper`` for the toolpath's loops."""
 
-    def mapper(materials, w1, progress=None):
+    def __init__(self, jobs: int) -> None:
+        self.jobs = int(jobs)
+        self._pool: ProcessPoolExecutor | None = None
+
+    def map(self, fn, *iterables):
+        if self._pool is None:
+            method = "fork" if "fork" in mp.get_all_start_methods() else "spawn"
+            self._pool = ProcessPoolExecutor(max_workers=self.jobs, mp_context=mp.get_context(method))
+        return self._pool.map(fn, *iterables)
+
+    def loops_mapper(self, materials, w1, progress=None):
+        """A ``loops_mapper`` for :func:`planner.pipeline.plan_file`."""
         n = len(materials)
         if n < MIN_LAYERS:
             return chunked_mapper(max(1, n))(materials, w1, progress)
-        if "pool" not in state:
-            method = "fork" if "fork" in mp.get_all_start_methods() else "spawn"
-            state["pool"] = ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context(method))
-        chunk = max(1, math.ceil(n / (jobs * CHUNKS_PER_JOB)))
-        return chunked_mapper(chunk, state["pool"].map)(materials, w1, progress)
+        chunk = max(1, math.ceil(n / (self.jobs * CHUNKS_PER_JOB)))
+        return chunked_mapper(chunk, self.map)(materials, w1, progress)
 
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+
+
+@contextmanager
+def local_pool(jobs: int) -> Iterator[LocalPool | None]:
+    """A :class:`LocalPool` of ``jobs`` processes, or None for ``jobs <= 1`` (everything then runs
+    in the planning process), shut down on leaving the context."""
+    if jobs <= 1:
+        yield None
+        return
+    pool = LocalPool(jobs)
     try:
-        yield mapper
+        yield pool
     finally:
-        pool = state.get("pool")
-        if pool is not None:
-            pool.shutdown(wait=True, cancel_futures=True)
+        pool.close()

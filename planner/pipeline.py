@@ -86,7 +86,7 @@ def _stage_peak_mb() -> float | None:
 
 def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | None = None,
               progress: StageProgress | None = None, machine: MachineConfig | None = None,
-              loops_mapper: LoopsMapper | None = None) -> PlanResult:
+              loops_mapper: LoopsMapper | None = None, pool_map: Callable | None = None) -> PlanResult:
     """Plan a mesh file and write every artefact into ``out_dir``.
 
     On a planning error (bad input, infeasible sequence, failed preflight) ``report.json`` is
@@ -102,6 +102,10 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
     :func:`planner.fanout.compute_chunk` and decodes their replies
     (:func:`planner.fanout.chunked_mapper` does this over any ``map``). The ordering and the moves
     are then assembled here, sequentially; the artefacts are byte-identical to a plan without it.
+
+    ``pool_map(fn, *iterables)``, if given (an executor's ``map``, e.g.
+    :class:`planner.parallel.LocalPool`), runs per-layer work of the hollowing on its workers
+    (:func:`planner.hollow.slab_bands`); again the artefacts are the same as without it.
     """
     params = params or PlanParams()
     machine = machine or MachineConfig()
@@ -164,7 +168,7 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
             seq.layers = layers
             seg_meshes = [(s.mesh, np.asarray(a["layers"], np.int64)) for s, a in zip(segplan.segments, asm.docs)]
         else:
-            hol = hollow_layers(intake.part, layers, params)
+            hol = hollow_layers(intake.part, layers, params, map_fn=pool_map)
             hcheck = verify_hollow(layers, hol, params)
         done("hollow", t, f"{params.hollow_mode}: {100 * hcheck['hollow_volume'] / intake.part.volume:.1f} % hollow, "
                           f"floor {hol.floor_layers}, roof {hol.roof_layers} layers")

@@ -76,8 +76,8 @@ def patch_is_narrow(tri: np.ndarray, normals: np.ndarray, feature: float) -> boo
     patch held tens of thousands of facets (the underside of a lying column). Erosion is
     monotone, so a part of the patch that holds the disc decides "not narrow" for the whole
     patch: one facet whose incircle is wider than the disc, then windows of the facets nearest
-    a few spread seeds, all in the whole patch's projection. Only a patch none of these decides
-    is united in full, exactly as before."""
+    a few spread seeds, all in the whole patch's projection. A large patch none of these decides
+    is then tested cell by cell (:func:`_disc_in_cells`, exact), a small one united in full."""
     if feature <= 0:
         return False
     ref = normals[0] / np.linalg.norm(normals[0])
@@ -109,8 +109,44 @@ def patch_is_narrow(tri: np.ndarray, normals: np.ndarray, feature: float) -> boo
             part = shapely.union_all(shapely.make_valid(polys[idx]))
             if not part.buffer(-0.5 * feature).is_empty:
                 return False
+        return not _disc_in_cells(polys, xy[keep], feature)
     region = shapely.union_all(shapely.make_valid(polys))
     return bool(region.buffer(-0.5 * feature).is_empty)
+
+
+#: cells of the local test are this many times the median facet's extent (and at least the feature)
+CELL_FACETS = 8.0
+
+
+def _disc_in_cells(polys: np.ndarray, xy: np.ndarray, feature: float) -> bool:
+    """Whether the union of ``polys`` (their corners ``xy`` (k, 3, 2)) holds a disc of diameter
+    ``feature``, decided cell by cell: a disc centred in a cell lies within the cell grown by its
+    radius r, so it fits in the union exactly when it fits in the union of the facets that reach
+    into that grown cell. Each cell's union is small; the whole patch is never united (a narrow
+    band of a million-face mesh held tens of thousands of facets)."""
+    r = 0.5 * feature
+    lo, hi = xy.min(axis=1), xy.max(axis=1)
+    size = max(2.0 * feature, CELL_FACETS * float(np.median((hi - lo).max(axis=1))))
+    origin = lo.min(axis=0)
+    c0 = np.floor((lo - r - origin) / size).astype(np.int64)
+    c1 = np.floor((hi + r - origin) / size).astype(np.int64)
+    nx, ny = c1[:, 0] - c0[:, 0] + 1, c1[:, 1] - c0[:, 1] + 1
+    count = nx * ny
+    tri = np.repeat(np.arange(len(xy)), count)
+    k = np.arange(len(tri)) - np.repeat(np.cumsum(count) - count, count)
+    cx = c0[tri, 0] + k % nx[tri]
+    cy = c0[tri, 1] + k // nx[tri]
+    width = int(cy.max() - cy.min() + 1)
+    key = (cx - cx.min()) * width + (cy - cy.min())
+    order = np.argsort(key, kind="stable")
+    key, tri, cx, cy = key[order], tri[order], cx[order], cy[order]
+    starts = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
+    for a, b in zip(starts, np.r_[starts[1:], len(key)]):
+        x0, y0 = origin + size * np.array([cx[a], cy[a]], float)
+        core = shapely.union_all(shapely.make_valid(polys[tri[a:b]])).buffer(-r)
+        if not core.is_empty and core.intersects(shapely.box(x0, y0, x0 + size, y0 + size)):
+            return True
+    return False
 
 
 @dataclass

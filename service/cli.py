@@ -25,7 +25,7 @@ def _progress_printer(stream=sys.stderr):
 def cmd_plan(args) -> int:
     from planner.errors import PlanError
     from planner.machine_config import MachineConfig
-    from planner.parallel import default_jobs, local_loops_mapper
+    from planner.parallel import default_jobs, local_pool
     from planner.params import PlanParams
     from planner.pipeline import plan_file
 
@@ -41,9 +41,10 @@ def cmd_plan(args) -> int:
     try:
         params = PlanParams.from_cli(args.param or [], args.params)
         machine = MachineConfig.from_file(args.machine)
-        with local_loops_mapper(jobs) as mapper:
+        with local_pool(jobs) as pool:
             res = plan_file(args.mesh, args.out, params, progress=None if args.quiet else _progress_printer(),
-                            machine=machine, loops_mapper=mapper)
+                            machine=machine, loops_mapper=None if pool is None else pool.loops_mapper,
+                            pool_map=None if pool is None else pool.map)
     except PlanError as exc:
         sys.stderr.write(f"hollowprint plan: error [{exc.code}]: {exc.message}\n")
         return 2 if exc.user_error else 3
@@ -256,9 +257,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a JSON machine configuration (A/C machine, UR5 calibration, nozzle model); "
                         "see planner/machine_config.py for the fields")
     p.add_argument("-j", "--jobs", type=int, metavar="N",
-                   help="processes for the toolpath's per-layer loops (default: HOLLOWPRINT_PLAN_JOBS, else the "
-                        "cores available, at most 4; 1 computes them in this process). The plan is the same "
-                        "byte for byte whatever N")
+                   help="processes for the per-layer work of the hollowing and the toolpath (default: "
+                        "HOLLOWPRINT_PLAN_JOBS, else the cores available, at most 4; 1 keeps it all in this "
+                        "process). The plan is the same byte for byte whatever N")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
     p.set_defaults(func=cmd_plan)
     i = sub.add_parser("inspect", help="summarise a plan folder")

@@ -184,7 +184,7 @@ def assert_same_plan_dir(out: Path, want: Path) -> None:
 
 
 def test_cli_plan_on_local_processes_writes_identical_artefacts(column, sequential_dir, tmp_path, capsys):
-    """``hollowprint plan --jobs 2``: the loops on two local processes (planner.parallel), the
+    """``hollowprint plan --jobs 2``: slab bands and loops on two local processes (planner.parallel), the
     artefacts those of the sequential plan; a bad --jobs is a usage error, not a crash."""
     from service.cli import build_parser
     args = build_parser().parse_args(["plan", str(column), "--out", str(tmp_path / "p"), "--jobs", "2", "-q"])

@@ -187,6 +187,10 @@ def test_patch_is_narrow_decides_like_the_full_union(seed):
             gx, gy = np.meshgrid(xs, ys, indexing="ij")
             pts = np.column_stack([gx.ravel(), gy.ravel(), np.zeros(gx.size)])
             pts[:, :2] += rng.normal(0, 1e-4, (len(pts), 2)) * [1, 0]
+            if cells == 40:
+                # bent into three quarters of a ring: no bounding-box shortcut decides it
+                th, rad = pts[:, 0] / 12.0 * 1.5 * math.pi, 3.0 + pts[:, 1]
+                pts[:, 0], pts[:, 1] = rad * np.cos(th), rad * np.sin(th)
             ny = len(ys)
             q = np.arange(len(xs) - 1)[:, None] * ny + np.arange(ny - 1)[None, :]
             q = q.ravel()

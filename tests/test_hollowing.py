@@ -950,3 +950,27 @@ def test_bad_hollowing_values_are_named(values, field):
     assert field in str(ei.value)
     assert isinstance(ei.value, PlanError)
     assert any(e["field"] == field for e in ei.value.details["errors"])
+
+
+def test_slab_bands_over_a_pool_equal_the_sequential_bands(tmp_path):
+    """The hollowing's slab bands computed on worker processes (WKB back) are the sequential
+    ones exactly, so a plan with ``pool_map`` is the plan without it."""
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    from service_util import tiny_column
+
+    from planner.hollow import slab_bands, slab_surface
+    from planner.intake import intake_file
+    from planner.params import PlanParams
+    from planner.pipeline import _orient_and_sequence
+    mesh = tiny_column(tmp_path / "c.stl", height=12.0, radius=4.0)
+    p = PlanParams()
+    it, _, seq = _orient_and_sequence(intake_file(str(mesh), p), p, lambda n: 0.0, lambda *a, **k: None,
+                                      lambda *a: None, {})
+    which = list(range(len(seq.layers)))
+    with ProcessPoolExecutor(2, mp_context=mp.get_context("spawn")) as pool:
+        got = slab_bands(it.part, seq.layers, which, p.l_low, pool.map)
+    for i in which:
+        want = slab_surface(it.part, seq.layers, i, p.l_low)
+        assert got[i].equals_exact(want, 0.0) and got[i].wkb == want.wkb, i
