@@ -174,12 +174,49 @@ def overhang_patches(part: Part, faces: np.ndarray, normals: np.ndarray, layers:
     faces, normals, layers = faces[order], np.asarray(normals)[order], np.asarray(layers)[order]
     sub = face_adjacency(part)[faces][:, faces]
     _, label = connected_components(sub, directed=False)
+    # the patches in label order, each's faces ascending (its lowest-numbered face first)
+    by = np.argsort(label, kind="stable")
+    starts = np.flatnonzero(np.r_[True, label[by][1:] != label[by][:-1]])
+    ends = np.r_[starts[1:], len(by)]
+    tri_all = part.triangles[faces[by]]
+    verdict = _screen(tri_all, normals[by], starts, feature)
     out = []
-    for c in np.unique(label):
-        sel = np.flatnonzero(label == c)          # ascending: the patch's lowest-numbered face first
+    for k, (a, b) in enumerate(zip(starts, ends)):
+        sel = by[a:b]
         fs = faces[sel]
-        out.append(Patch(faces=fs, layers=layers[sel],
-                         narrow=patch_is_narrow(part.triangles[fs], normals[sel], feature)))
+        narrow = bool(verdict[k]) if verdict[k] >= 0 else patch_is_narrow(tri_all[a:b], normals[sel], feature)
+        out.append(Patch(faces=fs, layers=layers[sel], narrow=narrow))
+    return out
+
+
+def _screen(tri: np.ndarray, normals: np.ndarray, starts: np.ndarray, feature: float) -> np.ndarray:
+    """The two quick tests of :func:`patch_is_narrow` for every patch at once (patch k is
+    ``tri[starts[k]:starts[k + 1]]``, projected as there): 1 where narrow by its extent, 0 where one
+    facet's incircle holds the disc, -1 where only the union can tell. A plane check of a
+    million-face part met thousands of small patches; one Python call each was the cost."""
+    m = len(starts)
+    if feature <= 0:
+        return np.zeros(m, np.int64)
+    count = np.diff(np.r_[starts, len(tri)])
+    ref = normals[starts] / np.linalg.norm(normals[starts], axis=1)[:, None]
+    a = np.where((np.abs(ref[:, 0]) < 0.9)[:, None], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    u = np.cross(ref, a)
+    u /= np.linalg.norm(u, axis=1)[:, None]
+    v = np.cross(ref, u)
+    R, U, V = (np.repeat(x, count, axis=0) for x in (ref, u, v))
+    t0 = np.repeat(tri[starts, 0], count, axis=0)
+    h = np.einsum("fkj,fj->fk", tri - t0[:, None, :], R) / np.einsum("fj,fj->f", normals, R)[:, None]
+    p = tri - h[:, :, None] * normals[:, None, :]
+    xy = np.stack([np.einsum("fkj,fj->fk", p, U), np.einsum("fkj,fj->fk", p, V)], axis=-1)
+    lo = np.minimum.reduceat(xy.min(axis=1), starts, axis=0)
+    hi = np.maximum.reduceat(xy.max(axis=1), starts, axis=0)
+    e = xy[:, [1, 2, 0]] - xy
+    per = np.linalg.norm(e, axis=2).sum(axis=1)
+    area2 = np.abs(e[:, 0, 0] * e[:, 2, 1] - e[:, 0, 1] * e[:, 2, 0])
+    wide = np.maximum.reduceat((area2 > 0.5 * feature * (1 + 1e-6) * per + 1e-12).astype(np.int8), starts) > 0
+    out = np.full(m, -1, np.int64)
+    out[wide] = 0
+    out[(hi - lo).min(axis=1) < feature] = 1
     return out
 
 

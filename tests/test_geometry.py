@@ -202,3 +202,30 @@ def test_patch_is_narrow_decides_like_the_full_union(seed):
             if cells == 40:
                 assert len(tri) > WINDOW
             assert patch_is_narrow(tri, normals, feature) == _full_union_narrow(tri, normals, feature), (width, cells)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_overhang_patches_screen_agrees_with_each_patch_on_its_own(seed):
+    """overhang_patches screens every patch at once (extent, incircle) and unites only the
+    undecided ones: the patches and verdicts are those of patch_is_narrow on each patch alone,
+    on a fine sphere's random facet sets (many patches, many sizes) under tilted normals."""
+    from scipy.sparse.csgraph import connected_components
+
+    from planner.tolerance import face_adjacency, overhang_patches, patch_is_narrow
+    rng = np.random.default_rng(seed)
+    part = _part(trimesh.creation.icosphere(subdivisions=4, radius=6.0))
+    seen = set()
+    for share, feature in ((0.05, 0.4), (0.3, 0.4), (0.6, 1.5), (0.6, 0.2)):
+        faces = np.flatnonzero(rng.random(len(part.faces)) < share)
+        n = rng.normal(size=3) * 0.2 + [0, 0, 1.0]
+        normals = np.repeat((n / np.linalg.norm(n))[None, :], len(faces), axis=0)
+        normals[::3] = [0.0, 0.0, 1.0]                       # two layer normals in some patches
+        got = overhang_patches(part, faces, normals, np.zeros(len(faces), np.int64), feature)
+        _, label = connected_components(face_adjacency(part)[faces][:, faces], directed=False)
+        want = []
+        for c in np.unique(label):
+            sel = np.flatnonzero(label == c)
+            want.append((faces[sel].tolist(), patch_is_narrow(part.triangles[faces[sel]], normals[sel], feature)))
+        assert [(p.faces.tolist(), p.narrow) for p in got] == want
+        seen |= {w for _, w in want}
+    assert seen == {True, False}
