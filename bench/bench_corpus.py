@@ -27,8 +27,9 @@ from bench_support import check_plan, prusa  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = Path(os.environ.get("HOLLOWPRINT_SHARED", ROOT.parent / "shared"))
-#: files whose coordinates are not millimetres (the mesh READMEs say so)
+#: files whose coordinates are not millimetres (the mesh READMEs say so), and the factor to mm
 UNITS = {"torus.STL": "inch"}
+SCALE = {"inch": 25.4}
 
 
 def meshes(groups: list[str]) -> list[tuple[str, Path]]:
@@ -113,7 +114,7 @@ def main() -> int:
         d = out / group / mesh.stem
         d.mkdir(parents=True, exist_ok=True)
         r = plan(mesh, d / "plan", a.timeout)
-        p = {"error": "not run"} if a.no_prusa else prusa(mesh, d, 20)
+        p = {"error": "not run"} if a.no_prusa else prusa(mesh, d, 20, SCALE.get(UNITS.get(mesh.name, ""), 1.0))
         results.append({"mesh": f"{group}/{mesh.name}", **{k: v for k, v in r.items() if k != "checker"},
                         "checker_ok": (r.get("checker") or {}).get("ok"), "prusa": p})
         lines.append(row(group, mesh, r, p))

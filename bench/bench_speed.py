@@ -26,7 +26,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_corpus import UNITS, meshes  # noqa: E402
+from bench_corpus import SCALE, UNITS, meshes  # noqa: E402
 from bench_support import prusa  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -75,7 +75,7 @@ def bench_mesh(mesh: Path, out: Path, runs: int, jobs: int | None, timeout: floa
         if "error" in r:
             return {"error": r["error"]}
         ours.append(r)
-        p = prusa(mesh, out, 20)
+        p = prusa(mesh, out, 20, SCALE.get(UNITS.get(mesh.name, ""), 1.0))
         if "error" in p:
             return {"error": "PrusaSlicer: " + p["error"][:120]}
         theirs.append(p["wall"])

@@ -36,7 +36,10 @@ def check_plan(mesh: Path, layers: Path) -> dict:
         return {"ok": False, "violations": chk.stderr[-200:]}
 
 
-def prusa(mesh: Path, out: Path, infill: int) -> dict:
+def prusa(mesh: Path, out: Path, infill: int, scale: float = 1.0) -> dict:
+    """PrusaSlicer's 3-axis slice (0.2 mm, supports at 45°): wall time and support share of the
+    filament. ``scale`` multiplies the file's coordinates first (25.4 for a file in inches: the
+    slicer reads millimetres, and a part 25 times too small needs no support at all)."""
     exe = shutil.which("prusa-slicer")
     if not exe:
         return {"error": "prusa-slicer not installed"}
@@ -44,6 +47,8 @@ def prusa(mesh: Path, out: Path, infill: int) -> dict:
     args = [exe, "--export-gcode", "--layer-height", "0.2", "--support-material", "--support-material-threshold", "45",
             "--fill-density", f"{infill}%", "--fill-pattern", "rectilinear", "--use-relative-e-distances",
             "--center", "100,100", "--output", str(g), str(mesh)]
+    if scale != 1.0:
+        args[1:1] = ["--scale", f"{scale:g}"]
     t = time.perf_counter()
     r = subprocess.run(args, capture_output=True, text=True)
     wall = time.perf_counter() - t
