@@ -135,23 +135,8 @@ def plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams,
                   progress: ProgressFn | None = None, effort: float = 1.0,
                   support: bool = False, thin_first: bool = False,
                   lead_ratio: float = BACKTRACK_MAX_RATIO) -> SequenceResult:
-    """The layer sequence (spec §2); see :func:`_plan_sequence`. A refusal
-    (:class:`InfeasibleSequence`) carries the layers planned before it as ``partial_layers``:
-    they are valid, and :mod:`planner.segments` cuts the part on one of them (spec §2b)."""
-    layers: list[Layer] = []
-    try:
-        return _plan_sequence(part, skeleton, params, layers, progress, effort, support, thin_first, lead_ratio)
-    except InfeasibleSequence as exc:
-        exc.partial_layers = list(layers)
-        raise
-
-
-def _plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams, layers: list[Layer],
-                   progress: ProgressFn | None = None, effort: float = 1.0,
-                   support: bool = False, thin_first: bool = False,
-                   lead_ratio: float = BACKTRACK_MAX_RATIO) -> SequenceResult:
-    """The layer sequence (spec §2). ``effort`` scales SEARCH_BUDGET (the later orientation
-    candidates get less: a refusal should not take minutes).
+    """The layer sequence (spec §2): :class:`SequenceSearch` run to the top. ``effort`` scales
+    SEARCH_BUDGET (the later orientation candidates get less: a refusal should not take minutes).
 
     ``support`` (spec §2c, ``support = minimal`` once no orientation plans support-free): a layer
     for which the search finds no support-free plane is not refused; it is laid parallel to the
@@ -161,152 +146,284 @@ def _plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams, layers: l
 
     ``thin_first`` (with ``support``): the first layer is laid k_min thick, parallel to the plate,
     so that the overhanging facets of a round bottom fall into the second layer, which support on
-    the plate can hold (nothing can stand under the first layer)."""
-    p = params
-    budget = max(1, int(SEARCH_BUDGET * effort))
-    checks = [0]
-    kmin, kmax = p.k_min, p.k_max
-    alpha_eff = p.overhang_angle - p.overhang_margin
-    sin_eff = math.sin(math.radians(alpha_eff))
-    sin_alpha = math.sin(math.radians(p.overhang_angle))
-    tan_step = math.tan(math.radians(p.max_step_tilt))
-    cos_tilt = math.cos(math.radians(p.max_tilt))
-    eps_k = max(tol.thickness, 0.2 * p.search_tolerance)
-    edge_len = float(np.median(part.edge_lengths))
-    z = np.array([0.0, 0.0, 1.0])
-    total_height = float(part.bounds[1, 2])
+    the plate can hold (nothing can stand under the first layer).
 
-    def height_fraction(point) -> float:
+    ``lead_ratio``: shortfalls of tilt up to this multiple of the per-layer allowance are
+    anticipated by the look-ahead. A refusal (:class:`InfeasibleSequence`) carries the layers
+    planned before it as ``partial_layers``: they are valid, and :mod:`planner.segments` cuts the
+    part on one of them (spec §2b)."""
+    search = SequenceSearch(part, skeleton, params, progress, effort, support, thin_first, lead_ratio)
+    try:
+        return search.run()
+    except InfeasibleSequence as exc:
+        exc.partial_layers = list(search.layers)
+        raise
+
+
+class SequenceSearch:
+    """The greedy sequence search with its look-ahead and steering (spec §2), as state carried
+    from layer to layer; one :class:`LayerStep` searches each next plane.
+
+    State (inspectable between steps):
+      ``layers``            the layers emitted so far (a re-plan cuts them back);
+      ``p0, n0, t0, V0``    the last plane P0 (the plate at first), its t and the volume below it;
+      ``ledger``            the overhanging facets tolerated as tessellation noise so far (spec §2 rule 2);
+      ``ahead``             the look-ahead's reach constraints: for layer i, pairs (d, c) with
+                            n_i·d >= c (layer i-k at most k per-layer tilts δ from a direction d a
+                            later layer needs: the backward reachability of d, see :func:`_reach_back`);
+      ``fails``             how often each blocked layer sent the look-ahead back;
+      ``hint``              steering: a target direction per layer, tried when a thin feature blocks;
+      ``hint_tries``, ``steer_base``  per blocked layer: steered candidates tried, and the direction
+                            it had when first blocked (the candidates are taken around it);
+      ``span_prev``         the extent of the previous section (mm), which bounds the tilt per layer;
+      ``full_step``         whether the next step solves over the full trust region;
+      ``tolerant``, ``over_ok``  whether the exact check lets narrow patches (noise) or, in the
+                            support mode's fallback, every overhanging facet through;
+      counters              ``checks`` (exact plane checks, against ``budget``), ``lp_solves``,
+                            ``backtracks``, ``steer_attempts``, ``supported_layers``.
+    """
+
+    def __init__(self, part: Part, skeleton: Skeleton, params: PlanParams, progress: ProgressFn | None = None,
+                 effort: float = 1.0, support: bool = False, thin_first: bool = False,
+                 lead_ratio: float = BACKTRACK_MAX_RATIO) -> None:
+        p = self.p = params
+        self.part, self.skeleton, self.progress = part, skeleton, progress
+        self.support, self.thin_first, self.lead_ratio = support, thin_first, lead_ratio
+        self.budget = max(1, int(SEARCH_BUDGET * effort))
+        self.kmin, self.kmax = p.k_min, p.k_max
+        self.alpha_eff = p.overhang_angle - p.overhang_margin
+        self.sin_eff = math.sin(math.radians(self.alpha_eff))
+        self.sin_alpha = math.sin(math.radians(p.overhang_angle))
+        self.tan_step = math.tan(math.radians(p.max_step_tilt))
+        self.cos_tilt = math.cos(math.radians(p.max_tilt))
+        self.eps_k = max(tol.thickness, 0.2 * p.search_tolerance)
+        self.edge_len = float(np.median(part.edge_lengths))
+        self.total_height = float(part.bounds[1, 2])
+        self.grid = part.meta.get("_grid") or FaceGrid.build(part)
+        part.meta["_grid"] = self.grid
+        z = np.array([0.0, 0.0, 1.0])
+        self.plate = (np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0]), z, 0.0, 0.0)
+        self.layers: list[Layer] = []
+        self.p0, self.n0, self.t0, self.V0 = self.plate
+        self.ledger = OverhangLedger(part, p.feature_size)
+        self.tolerant = False
+        self.over_ok = False
+        self.ahead: dict[int, list[tuple[np.ndarray, float]]] = {}
+        self.fails: dict[int, int] = {}
+        self.hint: dict[int, np.ndarray] = {}
+        self.hint_tries: dict[int, int] = {}
+        self.steer_base: dict[int, np.ndarray] = {}
+        self.span_prev: float | None = None
+        self.full_step = True
+        self.checks = self.lp_solves = self.backtracks = self.steer_attempts = self.supported_layers = 0
+        self.t_start = time.perf_counter()
+
+    def height_fraction(self, point) -> float:
         """Progress as the height reached, for the progress callback."""
-        return min(0.999, float(point[2]) / max(total_height, 1e-9))
-    grid = part.meta.get("_grid") or FaceGrid.build(part)
-    part.meta["_grid"] = grid
+        return min(0.999, float(point[2]) / max(self.total_height, 1e-9))
 
-    # P0: the plate
-    plate = (np.array([skeleton.points[0, 0], skeleton.points[0, 1], 0.0]), z.copy(), 0.0, 0.0)
-    p0, n0, t0, V0 = plate
-    # the overhanging facets tolerated as tessellation noise so far (spec §2 rule 2)
-    ledger = OverhangLedger(part, p.feature_size)
-    tolerant = [False]
-    over_ok = [False]              # support mode's fallback plane: overhanging facets go to support
-    supported_layers = 0
-    t_start = time.perf_counter()
-    lp_solves = 0
-    # look-ahead (spec §2): when a layer finds it cannot tilt fast enough to the direction d its
-    # facets need, the layers before it get "reach" constraints n·d >= cos(k·δ) (layer i-k at most
-    # k per-layer tilts δ from d: the backward reachability of d), see _reach_back
-    ahead: dict[int, list[tuple[np.ndarray, float]]] = {}
-    backtracks = 0
-    fails: dict[int, int] = {}
-    # steering: target directions for a range of layers, tried when a thin feature blocks the plan
-    hint: dict[int, np.ndarray] = {}
-    hint_tries: dict[int, int] = {}
-    steer_base: dict[int, np.ndarray] = {}
-    steer_attempts = 0
-    span_prev: float | None = None       # extent of the previous section (mm), bounds the tilt per layer
-    full_step = True
-    while True:
-        i = len(layers)
-        if i >= p.max_layers:
-            raise InfeasibleSequence(f"the plan exceeds max_layers = {p.max_layers} at layer {i}", layer=i)
-        u, v = plane_frame(n0)
+    def run(self) -> SequenceResult:
+        while True:
+            i = len(self.layers)
+            if i >= self.p.max_layers:
+                raise InfeasibleSequence(f"the plan exceeds max_layers = {self.p.max_layers} at layer {i}", layer=i)
+            step = LayerStep(self, i)
+            accepted = step.solve()
+            if accepted is None:
+                accepted = self.recover(step)
+                if accepted is None:
+                    continue                      # re-planning from an earlier layer
+            if step.on_trust_edge(accepted):
+                self.full_step = True             # the narrow trust region bound the solution: solve again in full
+                continue
+            self.full_step = False
+            if self.emit(step, accepted):
+                break
+        stats = {"layers": len(self.layers), "lp_solves": self.lp_solves, "backtracks": self.backtracks,
+                 "steer_attempts": self.steer_attempts, "plane_checks": self.checks,
+                 "supported_layers": self.supported_layers, "seconds": time.perf_counter() - self.t_start,
+                 "t_last": self.layers[-1].t if self.layers else 0.0}
+        return SequenceResult(layers=self.layers, stats=stats)
+
+    def _replan_from(self, first: int) -> None:
+        """Drop the layers from ``first`` on and continue from the one before."""
+        del self.layers[first:]
+        self.ledger.truncate(len(self.layers))
+        self.p0, self.n0, self.t0, self.V0 = _state_after(self.layers, self.plate)
+
+    def recover(self, st: LayerStep):
+        """No plane passed for layer ``st.i``: re-plan earlier layers (the look-ahead towards the
+        direction it needs, or steering around a thin feature) and return None; or, in the support
+        mode, the fallback plane; else raise the refusal."""
+        i, p = st.i, self.p
+        extra = np.unique(np.concatenate(st.flagged)) if st.flagged else np.zeros(0, np.int64)
+        in_way = np.setdiff1d(np.concatenate([st.nb, extra]), st.noise_b)
+        err = _infeasible(i, st.bp, self.p0, self.n0, in_way, self.alpha_eff, self.kmin, self.kmax,
+                          st.lo_pts, st.hi_pts, whole=self.part, reach=self.ahead.get(i))
+        target, need = _needed_direction(st.bp.face_normals[in_way], self.alpha_eff, self.ahead.get(i, []), self.n0)
+        if target is None and self.ahead.get(i):
+            # the reach constraints recorded for this layer contradict each other or its facets
+            # (recorded while earlier plans put their layers elsewhere): forget those from here
+            # on and start the backward pass afresh from what this layer's facets need
+            for j in [j for j in self.ahead if j >= i]:
+                del self.ahead[j]
+            target, need = _needed_direction(st.bp.face_normals[in_way], self.alpha_eff, [], self.n0)
+        allow = err.details.get("tilt_allowed_deg", 0.0)
+        if self.checks >= self.budget and not self.support:
+            raise InfeasibleSequence(err.message + f" (the search spent its budget of {self.budget} plane checks on "
+                                     f"re-plans and steering before this layer)",
+                                     **err.details, search_budget_spent=True, plane_checks=self.checks)
+        spent = self.checks >= self.budget
+        # a bend that turns faster than the band allows can be anticipated; a ledge cannot
+        if (not spent and target is not None and i > 0 and self.backtracks < MAX_BACKTRACKS and need > 1e-6
+                and need <= self.lead_ratio * allow):
+            self.backtracks += 1
+            self.fails[i] = self.fails.get(i, 0) + 1
+            # the demand profile: what the facets above need, station by station, so the whole
+            # turn ahead is anticipated at once, not one failure at a time
+            profile = (_demand_profile(self.part, self.p0, self.n0, st.o, self.span_prev, self.alpha_eff, self.kmax,
+                                       plate_faces(self.part, p.plate_contact))
+                       if self.fails[i] == 1 else None)
+            back = _reach_back(self.ahead, i, target, need, allow, self.fails[i] - 1, profile=profile)
+            self._replan_from(i - back)
+            if self.progress is not None:
+                self.progress(self.height_fraction(self.p0),
+                              f"layer {i}: needs {need:.2f}° of tilt, the band allows {allow:.2f}° a layer; "
+                              f"re-planning from layer {i - back} to reach that direction in time")
+            return None
+        # a thin feature (a slot or ledge a parallel plane has to enter): steer the layers before it
+        # towards slightly tilted directions, one candidate at a time, and re-plan from there
+        # candidates around the direction the layer had when it was first blocked (not around an
+        # already steered one, which would make the search wander)
+        cand = _steer_candidates(self.steer_base.setdefault(i, self.n0.copy()))
+        k_try = self.hint_tries.get(i, 0)
+        if (not spent and i > 0 and k_try < len(cand) and self.backtracks < MAX_BACKTRACKS + len(cand)
+                and self.steer_attempts < MAX_STEER_ATTEMPTS):
+            self.hint_tries[i] = k_try + 1
+            self.steer_attempts += 1
+            self.backtracks += 1
+            back = int(min(i, STEER_BACK))
+            for j in range(i - back, i + STEER_AFTER):
+                self.hint[j] = cand[k_try]
+            self._replan_from(i - back)
+            if self.progress is not None:
+                self.progress(self.height_fraction(self.p0),
+                              f"layer {i}: blocked by a thin feature; trying a steered direction "
+                              f"({k_try + 1}/{len(cand)}) from layer {i - back}")
+            return None
+        if not self.support:
+            raise err
+        # spec §2c: no support-free plane here; lay the layer parallel to the one below and
+        # leave what it deposits beyond the overhang limit to support material
+        self.over_ok = self.tolerant = True
+        accepted = _parallel_plane(st.plane_of, st.exact, self.kmin, self.kmax, self.eps_k, st.oh,
+                                   st.h_top if st.top_v is not None else None)
+        self.over_ok = False
+        if accepted is None:
+            raise err
+        for j in [j for j in self.ahead if j >= i]:
+            del self.ahead[j]
+        for j in [j for j in self.hint if j >= i]:
+            del self.hint[j]
+        self.supported_layers += 1
+        return accepted
+
+    def emit(self, st: LayerStep, accepted) -> bool:
+        """Append the accepted plane as layer ``st.i``; True when it is the last one."""
+        q, n, d, iters = accepted
+        p, i, bp = self.p, st.i, st.bp
+        segP, k, dots = d["segP"], d["k"], d["dots"]
+        pts_sec = segP.edge_points
+        self.span_prev = float(np.ptp(pts_sec @ np.column_stack([st.u, st.v]), axis=0).max()) if len(pts_sec) else None
+        below_sums = st.below_sums
+        if self.skeleton.guide == "volume":
+            # no single-branch skeleton: t is the volume fraction below the plane (spec §2)
+            origin = q
+            V = (below_sums[0] - origin @ below_sums[1]) / 6.0 + volume_below(bp, origin, n)
+            t = max(V / self.part.volume, self.t0 + 1e-9)
+        else:
+            t = self.skeleton.first_crossing(q, n, self.t0)
+            if t is None or t <= self.t0:
+                t = self.t0 + 1e-6
+                origin = q
+            else:
+                origin = self.skeleton(t)[0]
+                origin = origin - ((origin - q) @ n) * n
+            V = (below_sums[0] - origin @ below_sums[1]) / 6.0 + volume_below(bp, origin, n)
+        polys, _ = section_polygons(bp, origin, n)
+        worst = float(np.degrees(np.arcsin(np.clip(-dots.min(), -1, 1))) - p.overhang_angle) if len(dots) else -90.0
+        layer = Layer(index=i, t=float(t), origin=origin, normal=n, k_min=float(k.min()), k_max=float(k.max()),
+                      volume=float(V - self.V0), polygons=polys,
+                      cone_ok=bool(len(dots) == 0 or dots.min() >= -self.sin_alpha),
+                      overhang_worst_deg=worst, iterations=iters, extras={"V_below": V})
+        self.layers.append(layer)
+        if len(d["bad_f"]):
+            layer.extras["supported_facets"] = int(len(d["bad_f"]))
+        if len(d["noise"]):
+            self.ledger.commit(st.fid_b[d["noise"]], n, i)
+            layer.extras["noise_facets"] = int(len(d["noise"]))
+        if self.progress is not None:
+            frac = self.height_fraction(origin)
+            self.progress(frac, f"layer {i}: t={t:.4f} tilt={math.degrees(math.acos(np.clip(n[2], -1, 1))):.2f}° "
+                                f"k=[{k.min():.3f}, {k.max():.3f}]")
+        self.p0, self.n0, self.t0, self.V0 = origin, n, float(t), V
+        return bool(st.final or (self.grid.height_bounds(q, n)[0] <= tol.top
+                                 and self.grid.highest(self.part, q, n)[0] <= tol.top + 1e-9))
+
+
+class LayerStep:
+    """The search for one next plane above P0 (spec §2, the module docstring): the band of faces
+    it can reach, the sections S0 and the thickness contours, the linear program's cuts in
+    x = (c, a, b), the exact check of a candidate plane, and the fallbacks (offset scan, the
+    feature-size tolerance). :meth:`solve` returns ``(q, n, check, iterations)`` or None;
+    ``flagged``, ``noise_b`` and ``x_last`` record what it tried."""
+
+    def __init__(self, s: SequenceSearch, i: int) -> None:
+        self.s, self.i = s, i
+        p, part, grid, p0, n0 = s.p, s.part, s.grid, s.p0, s.n0
+        kmin, kmax, eps_k = s.kmin, s.kmax, s.eps_k
+        self.u, self.v = u, v = plane_frame(n0)
         # the part's highest point above P0 (exactly only when the top is near)
         h_lo, h_hi = grid.height_bounds(p0, n0)
         if h_lo > kmax + 2 * kmin + 1.0:
-            h_top, top_v = h_lo, None
+            self.h_top, self.top_v = h_lo, None
         else:
-            h_top, top_v = grid.highest(part, p0, n0)
-        final = h_top <= kmax - eps_k
+            self.h_top, self.top_v = grid.highest(part, p0, n0)
+        self.final = h_top_final = self.h_top <= kmax - eps_k
         # work on the band of faces the next plane can reach; the rest lies wholly below or above
         # the band allows about (k_max - k_min)/span of tilt across a section: a trust region a little
         # larger than that keeps the band of faces narrow; a solution on its edge is re-solved in full
-        step = tan_step if (full_step or not span_prev) else min(tan_step, max(2.5 * (kmax - kmin) / span_prev,
-                                                                              math.tan(math.radians(0.2))))
-        bp, below_sums = _band(part, grid, p0, n0, math.inf if final else kmax, math.sqrt(2) * step,
-                               BAND_MARGIN)
-        h = (bp.vertices - p0) @ n0                        # heights above P0 along n0
-        fid_b = bp.meta["fid"]
-        real_b = ~bp.virtual & ~plate_faces(part, p.plate_contact)[fid_b]
+        self.step = step = s.tan_step if (s.full_step or not s.span_prev) else min(
+            s.tan_step, max(2.5 * (kmax - kmin) / s.span_prev, math.tan(math.radians(0.2))))
+        self.bp, self.below_sums = bp, _ = _band(part, grid, p0, n0, math.inf if h_top_final else kmax,
+                                                 math.sqrt(2) * step, BAND_MARGIN)
+        self.h = h = (bp.vertices - p0) @ n0                     # heights above P0 along n0
+        self.fid_b = bp.meta["fid"]
+        self.real_b = ~bp.virtual & ~plate_faces(part, p.plate_contact)[self.fid_b]
         # the section S0 (the plate section is taken just above z = 0)
         lift = tol.plate if i == 0 else 0.0
-        seg0 = section_segments(bp, p0 + lift * n0, n0, s=h - lift)
+        self.seg0 = seg0 = section_segments(bp, p0 + lift * n0, n0, s=h - lift)
         if len(seg0) == 0:
             raise InfeasibleSequence(f"layer {i}: the previous plane no longer cuts the part", layer=i)
-        area0, mom0 = section_area_moments(seg0, p0, n0)
-        o = p0 + (mom0[0] / area0) * u + (mom0[1] / area0) * v if area0 > 0 else seg0.a.mean(axis=0)
-
-        def xy(pts):
-            d = pts - o
-            return d @ u, d @ v
-
-        cuts = _Cuts()
+        self.area0, self.mom0 = area0, mom0 = section_area_moments(seg0, p0, n0)
+        self.o = o = p0 + (mom0[0] / area0) * u + (mom0[1] / area0) * v if area0 > 0 else seg0.a.mean(axis=0)
+        self.cuts = _Cuts()
         # thickness band: the contours at heights k_min and k_max
         seg_lo = section_segments(bp, p0 + (kmin + eps_k) * n0, n0, s=h - (kmin + eps_k))
         seg_hi = section_segments(bp, p0 + (kmax - eps_k) * n0, n0, s=h - (kmax - eps_k))
-        lo_pts, hi_pts = seg_lo.edge_points, seg_hi.edge_points
-        oh = float((o - p0) @ n0)
-
+        self.lo_pts, self.hi_pts = seg_lo.edge_points, seg_hi.edge_points
+        self.oh = float((o - p0) @ n0)
         # the cone of N(S0)
-        nb = neighbourhood(bp, p0, n0, p.geodesic_radius, s=h, eligible=real_b)
-        nb = nb[real_b[nb]]
-        cone_normals = bp.face_normals[nb]
-
-        def add_cone(ms: np.ndarray, s_factor: float, sin_lim: float = sin_eff) -> None:
-            mu, mv, mn = ms @ u, ms @ v, ms @ n0
-            rhs = mn + (sin_lim - tol.cone) * s_factor
-            # a cap that holds over the whole trust region can never bind: leave it out of the LP
-            live = rhs - (np.abs(mu) + np.abs(mv)) * step <= 0
-            mu, mv, rhs = mu[live], mv[live], rhs[live]
-            pos = rhs > 1e-12
-            if pos.sum() > 8:
-                # a·m_u + b·m_v <= r with r > 0 is (a, b)·p <= 1 for p = (m_u, m_v)/r: only the points on
-                # the convex hull of the p's can bind (max of a linear function over a set)
-                pts = np.column_stack([mu[pos], mv[pos]]) / rhs[pos, None]
-                try:
-                    keep = np.zeros(len(rhs), bool)
-                    keep[np.flatnonzero(pos)[ConvexHull(pts).vertices]] = True
-                    keep |= ~pos
-                    mu, mv, rhs = mu[keep], mv[keep], rhs[keep]
-                except Exception:       # degenerate (collinear) point sets: keep every row
-                    pass
-            cuts.add(np.column_stack([np.zeros(len(rhs)), mu, mv]), rhs)
-
-        def add_band(pts_lo, pts_hi, s_factor, thin=False):
-            # a linear function's extremes over a point set sit on its convex hull: keep hull points only
-            pts_lo, pts_hi = _hull_points(pts_lo, xy), _hull_points(pts_hi, xy)
-            if thin:
-                # the LP only needs the contours roughly: the exact check adds whatever it misses as cuts
-                pts_lo, pts_hi = pts_lo[:: max(1, len(pts_lo) // 24)], pts_hi[:: max(1, len(pts_hi) // 24)]
-            if len(pts_hi):
-                x, y = xy(pts_hi)
-                cuts.add(np.column_stack([np.ones_like(x), x, y]), np.full(len(x), kmax / s_factor - eps_k - oh))
-            if len(pts_lo):
-                x, y = xy(pts_lo)
-                cuts.add(-np.column_stack([np.ones_like(x), x, y]), -np.full(len(x), kmin / s_factor + eps_k - oh))
-
-        def fill_cuts(ms: np.ndarray) -> None:
-            """The LP's starting constraints, with the cone of the facet normals ``ms``."""
-            cuts.rows.clear()
-            cuts.rhs.clear()
-            add_band(lo_pts, hi_pts, 1.0, thin=True)
-            add_cone(_dedupe(ms), 1.0)
-            for d_a, cos_a in ahead.get(i, []):
-                add_cone(d_a[None, :], 1.0, -cos_a)
-            # never build downwards / beyond max_tilt: n·z >= cos(max_tilt)
-            zu, zv, zn = z @ u, z @ v, z @ n0
-            cuts.add(np.array([[0.0, zu, zv]]), np.array([zn - max(cos_tilt, 1e-6)]))
-            # leave at least k_min for a last layer: stay k_min below the top, or take it all
-            if not final and top_v is not None and h_top < kmax + 2 * kmin:
-                x, y = xy(top_v[None, :])
-                cuts.add(np.array([[1.0, x[0], y[0]]]), np.array([h_top - 1.5 * kmin - oh - eps_k]))
-
-        fill_cuts(cone_normals)
-
+        nb = neighbourhood(bp, p0, n0, p.geodesic_radius, s=h, eligible=self.real_b)
+        self.nb = nb[self.real_b[nb]]
+        self.cone_normals = bp.face_normals[self.nb]
+        self.fill_cuts(self.cone_normals)
         objective = -np.array([area0, mom0[0] - area0 * ((o - p0) @ u), mom0[1] - area0 * ((o - p0) @ v)])
-        bounds = free_bounds = [(None, None), (-step, step), (-step, step)]
-        if i in hint:
+        self.free_bounds = [(None, None), (-step, step), (-step, step)]
+        bounds = self.free_bounds
+        if i in s.hint:
             # steer towards the hinted direction as fast as the band allows (tilt first, volume second)
-            w = hint[i] / float(hint[i] @ n0)
+            w = s.hint[i] / float(s.hint[i] @ n0)
             ad, bd = -float(w @ u), -float(w @ v)
             if abs(ad) + abs(bd) > 1e-9:
                 bounds = [(None, None), (min(0.0, ad, step), max(0.0, ad)) if abs(ad) > 1e-12 else (0.0, 0.0),
@@ -315,256 +432,218 @@ def _plan_sequence(part: Part, skeleton: Skeleton, params: PlanParams, layers: l
                 bounds[2] = (max(bounds[2][0], -step), min(bounds[2][1], step))
                 big = 10.0 * area0 * kmax / max(ad * ad + bd * bd, 1e-12)
                 objective = objective - big * np.array([0.0, ad, bd])
+        self.objective, self.bounds = objective, bounds
+        self.flagged: list[np.ndarray] = []
+        self.noise_b = np.zeros(0, np.int64)           # local ids of cone facets set aside as noise
+        self.x_last = None
 
-        def plane_of(x):
-            c, a, bb = x
-            n = unit(n0 - a * u - bb * v)
-            q = p0 + ((o - p0) - ((o - p0) @ n0) * n0) + (oh + c) * n0
-            if final:
-                # through the highest remaining point along n, tol.top below it
-                top = float(((bp.vertices - q) @ n).max())
-                q = q + (top - tol.top) * n
-            return q, n
+    def xy(self, pts):
+        d = pts - self.o
+        return d @ self.u, d @ self.v
 
-        def exact(q, n):
-            """Exact check of the plane (q, n): returns (ok, data)."""
-            checks[0] += 1
-            s_fac = 1.0 / float(n @ n0)
-            sP = (bp.vertices - q) @ n
-            segP = section_segments(bp, q, n, s=sP)
-            if len(segP) == 0:
-                return False, None
-            pts = segP.edge_points
-            k = ((pts - p0) @ n0) * s_fac
-            bad_hi = k > kmax - 0.5 * eps_k
-            bad_lo = k < kmin + 0.5 * eps_k
-            # facets deposited by this layer: between the planes and near its section
-            cent = bp.centroids
-            between = (((cent - p0) @ n0) >= -1e-3) & (((cent - q) @ n) <= 1e-3) & real_b
-            idx = np.flatnonzero(between)
-            if len(idx):
-                d_near = cKDTree(pts).query(cent[idx], distance_upper_bound=kmax + 3 * edge_len)[0]
-                idx = idx[np.isfinite(d_near)]
-            dots = bp.face_normals[idx] @ n
-            bad_f = dots < -sin_eff + 0.5 * tol.cone
-            noise = np.zeros(0, np.int64)
-            if tolerant[0] and bad_f.any():
-                # spec §2 rule 2: overhanging facets that form, with those of the layers before, only
-                # patches narrower than overhang_feature are tessellation noise
-                cand = idx[bad_f]
-                narrow = ledger.narrow(fid_b[cand], n)
-                noise = cand[narrow]
-                bad_f[np.flatnonzero(bad_f)[narrow]] = False
-            # the previous section must lie below P (planes do not cross in the part)
-            above0 = ((seg0.edge_points - q) @ n) >= 0 if i > 0 else np.zeros(len(seg0.edge_points), bool)
-            # the look-ahead's reach constraints of this layer
-            bad_reach = [(d_a, c_a) for d_a, c_a in ahead.get(i, []) if float(n @ d_a) < c_a - 1e-9]
-            # near the top: leave at least k_min for the last layer (the LP has this as a cut; the
-            # offset scan needs it checked), measured at the highest point left above this plane
-            bad_top = None
-            if not final and top_v is not None and h_top < kmax + 2 * kmin:
-                rem, v_top = grid.highest(part, q, n)
-                if tol.top < rem < kmin + tol.top + 2 * eps_k:
-                    bad_top = v_top
-            ok = not (bad_hi.any() or bad_lo.any() or above0.any() or bad_top is not None
-                      or (not over_ok[0] and (bad_f.any() or bad_reach)))
-            return ok, dict(segP=segP, sP=sP, k=k, dots=dots, pts=pts, bad_hi=bad_hi, bad_lo=bad_lo,
-                            bad_f=idx[bad_f], noise=noise, above0=above0, s_fac=s_fac, bad_reach=bad_reach,
-                            bad_top=bad_top)
+    def add_cone(self, ms: np.ndarray, s_factor: float, sin_lim: float | None = None) -> None:
+        u, v, n0, step = self.u, self.v, self.s.n0, self.step
+        sin_lim = self.s.sin_eff if sin_lim is None else sin_lim
+        mu, mv, mn = ms @ u, ms @ v, ms @ n0
+        rhs = mn + (sin_lim - tol.cone) * s_factor
+        # a cap that holds over the whole trust region can never bind: leave it out of the LP
+        live = rhs - (np.abs(mu) + np.abs(mv)) * step <= 0
+        mu, mv, rhs = mu[live], mv[live], rhs[live]
+        pos = rhs > 1e-12
+        if pos.sum() > 8:
+            # a·m_u + b·m_v <= r with r > 0 is (a, b)·p <= 1 for p = (m_u, m_v)/r: only the points on
+            # the convex hull of the p's can bind (max of a linear function over a set)
+            pts = np.column_stack([mu[pos], mv[pos]]) / rhs[pos, None]
+            try:
+                keep = np.zeros(len(rhs), bool)
+                keep[np.flatnonzero(pos)[ConvexHull(pts).vertices]] = True
+                keep |= ~pos
+                mu, mv, rhs = mu[keep], mv[keep], rhs[keep]
+            except Exception:       # degenerate (collinear) point sets: keep every row
+                pass
+        self.cuts.add(np.column_stack([np.zeros(len(rhs)), mu, mv]), rhs)
 
+    def add_band(self, pts_lo, pts_hi, s_factor, thin=False) -> None:
+        s = self.s
+        # a linear function's extremes over a point set sit on its convex hull: keep hull points only
+        pts_lo, pts_hi = _hull_points(pts_lo, self.xy), _hull_points(pts_hi, self.xy)
+        if thin:
+            # the LP only needs the contours roughly: the exact check adds whatever it misses as cuts
+            pts_lo, pts_hi = pts_lo[:: max(1, len(pts_lo) // 24)], pts_hi[:: max(1, len(pts_hi) // 24)]
+        if len(pts_hi):
+            x, y = self.xy(pts_hi)
+            self.cuts.add(np.column_stack([np.ones_like(x), x, y]), np.full(len(x), s.kmax / s_factor - s.eps_k - self.oh))
+        if len(pts_lo):
+            x, y = self.xy(pts_lo)
+            self.cuts.add(-np.column_stack([np.ones_like(x), x, y]),
+                          -np.full(len(x), s.kmin / s_factor + s.eps_k - self.oh))
+
+    def fill_cuts(self, ms: np.ndarray) -> None:
+        """The LP's starting constraints, with the cone of the facet normals ``ms``."""
+        s = self.s
+        self.cuts.rows.clear()
+        self.cuts.rhs.clear()
+        self.add_band(self.lo_pts, self.hi_pts, 1.0, thin=True)
+        self.add_cone(_dedupe(ms), 1.0)
+        for d_a, cos_a in s.ahead.get(self.i, []):
+            self.add_cone(d_a[None, :], 1.0, -cos_a)
+        # never build downwards / beyond max_tilt: n·z >= cos(max_tilt)
+        z = np.array([0.0, 0.0, 1.0])
+        zu, zv, zn = z @ self.u, z @ self.v, z @ s.n0
+        self.cuts.add(np.array([[0.0, zu, zv]]), np.array([zn - max(s.cos_tilt, 1e-6)]))
+        # leave at least k_min for a last layer: stay k_min below the top, or take it all
+        if not self.final and self.top_v is not None and self.h_top < s.kmax + 2 * s.kmin:
+            x, y = self.xy(self.top_v[None, :])
+            self.cuts.add(np.array([[1.0, x[0], y[0]]]), np.array([self.h_top - 1.5 * s.kmin - self.oh - s.eps_k]))
+
+    def plane_of(self, x):
+        s = self.s
+        p0, n0, o = s.p0, s.n0, self.o
+        c, a, bb = x
+        n = unit(n0 - a * self.u - bb * self.v)
+        q = p0 + ((o - p0) - ((o - p0) @ n0) * n0) + (self.oh + c) * n0
+        if self.final:
+            # through the highest remaining point along n, tol.top below it
+            top = float(((self.bp.vertices - q) @ n).max())
+            q = q + (top - tol.top) * n
+        return q, n
+
+    def exact(self, q, n):
+        """Exact check of the plane (q, n): returns (ok, data)."""
+        s, bp = self.s, self.bp
+        p0, n0, kmin, kmax, eps_k = s.p0, s.n0, s.kmin, s.kmax, s.eps_k
+        s.checks += 1
+        s_fac = 1.0 / float(n @ n0)
+        sP = (bp.vertices - q) @ n
+        segP = section_segments(bp, q, n, s=sP)
+        if len(segP) == 0:
+            return False, None
+        pts = segP.edge_points
+        k = ((pts - p0) @ n0) * s_fac
+        bad_hi = k > kmax - 0.5 * eps_k
+        bad_lo = k < kmin + 0.5 * eps_k
+        # facets deposited by this layer: between the planes and near its section
+        cent = bp.centroids
+        between = (((cent - p0) @ n0) >= -1e-3) & (((cent - q) @ n) <= 1e-3) & self.real_b
+        idx = np.flatnonzero(between)
+        if len(idx):
+            d_near = cKDTree(pts).query(cent[idx], distance_upper_bound=kmax + 3 * s.edge_len)[0]
+            idx = idx[np.isfinite(d_near)]
+        dots = bp.face_normals[idx] @ n
+        bad_f = dots < -s.sin_eff + 0.5 * tol.cone
+        noise = np.zeros(0, np.int64)
+        if s.tolerant and bad_f.any():
+            # spec §2 rule 2: overhanging facets that form, with those of the layers before, only
+            # patches narrower than overhang_feature are tessellation noise
+            cand = idx[bad_f]
+            narrow = s.ledger.narrow(self.fid_b[cand], n)
+            noise = cand[narrow]
+            bad_f[np.flatnonzero(bad_f)[narrow]] = False
+        # the previous section must lie below P (planes do not cross in the part)
+        seg0 = self.seg0
+        above0 = ((seg0.edge_points - q) @ n) >= 0 if self.i > 0 else np.zeros(len(seg0.edge_points), bool)
+        # the look-ahead's reach constraints of this layer
+        bad_reach = [(d_a, c_a) for d_a, c_a in s.ahead.get(self.i, []) if float(n @ d_a) < c_a - 1e-9]
+        # near the top: leave at least k_min for the last layer (the LP has this as a cut; the
+        # offset scan needs it checked), measured at the highest point left above this plane
+        bad_top = None
+        if not self.final and self.top_v is not None and self.h_top < kmax + 2 * kmin:
+            rem, v_top = s.grid.highest(s.part, q, n)
+            if tol.top < rem < kmin + tol.top + 2 * eps_k:
+                bad_top = v_top
+        ok = not (bad_hi.any() or bad_lo.any() or above0.any() or bad_top is not None
+                  or (not s.over_ok and (bad_f.any() or bad_reach)))
+        return ok, dict(segP=segP, sP=sP, k=k, dots=dots, pts=pts, bad_hi=bad_hi, bad_lo=bad_lo,
+                        bad_f=idx[bad_f], noise=noise, above0=above0, s_fac=s_fac, bad_reach=bad_reach,
+                        bad_top=bad_top)
+
+    def solve(self):
+        """The LP with exact-check cuts, then the offset scan; strictly first, then with the
+        feature-size tolerance when some facet in the way is tessellation noise."""
+        s, i = self.s, self.i
+        kmin, kmax, eps_k = s.kmin, s.kmax, s.eps_k
         accepted = None
-        if thin_first and support and i == 0:
-            over_ok[0] = tolerant[0] = True
-            accepted = _parallel_plane(plane_of, exact, kmin, kmax, eps_k, oh, None, ks=[kmin + 2 * eps_k])
-            over_ok[0] = False
-        flagged: list[np.ndarray] = []
-        noise_b = np.zeros(0, np.int64)           # local ids of cone facets set aside as noise
-        tolerant[0] = False
-        cone_ms = cone_normals
+        if s.thin_first and s.support and i == 0:
+            s.over_ok = s.tolerant = True
+            accepted = _parallel_plane(self.plane_of, self.exact, kmin, kmax, eps_k, self.oh, None,
+                                       ks=[kmin + 2 * eps_k])
+            s.over_ok = False
+        s.tolerant = False
+        cone_ms = self.cone_normals
         for attempt in range(0 if accepted is not None else 2):
             if attempt == 1:
                 # nothing passed the strict check (every overhanging facet a violation): try again
                 # with the feature-size tolerance, if some facet in the way is tessellation noise
-                cand = nb[(cone_normals @ n0) < -sin_eff + 0.5 * tol.cone]
-                cand = np.unique(np.concatenate([cand] + flagged)) if flagged else cand
+                cand = self.nb[(self.cone_normals @ s.n0) < -s.sin_eff + 0.5 * tol.cone]
+                cand = np.unique(np.concatenate([cand] + self.flagged)) if self.flagged else cand
                 if not len(cand):
                     break
-                narrow = ledger.narrow(fid_b[cand], n0)
+                narrow = s.ledger.narrow(self.fid_b[cand], s.n0)
                 if not narrow.any():
                     break
-                noise_b = cand[narrow]
-                tolerant[0] = True
-                cone_ms = bp.face_normals[np.setdiff1d(nb, noise_b)]
-                fill_cuts(cone_ms)
+                self.noise_b = cand[narrow]
+                s.tolerant = True
+                cone_ms = self.bp.face_normals[np.setdiff1d(self.nb, self.noise_b)]
+                self.fill_cuts(cone_ms)
             x_last = None
             for it in range(12):
-                A, b = cuts.matrices()
-                if final:
-                    x = _final_plane(A, b, bounds)
+                A, b = self.cuts.matrices()
+                if self.final:
+                    x = _final_plane(A, b, self.bounds)
                 else:
-                    res = linprog(objective, A_ub=A, b_ub=b, bounds=bounds, method="highs")
-                    if res.status != 0 and bounds is not free_bounds:
+                    res = linprog(self.objective, A_ub=A, b_ub=b, bounds=self.bounds, method="highs")
+                    if res.status != 0 and self.bounds is not self.free_bounds:
                         # a steering hint restricts the tilt to the way towards its direction; when the
                         # facets need another way, the hint steers (objective) but does not restrict
-                        res = linprog(objective, A_ub=A, b_ub=b, bounds=free_bounds, method="highs")
+                        res = linprog(self.objective, A_ub=A, b_ub=b, bounds=self.free_bounds, method="highs")
                     x = res.x if res.status == 0 else None
-                lp_solves += 1
+                s.lp_solves += 1
                 if x is None:
                     break
                 x_last = x
-                q, n = plane_of(x)
-                ok, d = exact(q, n)
+                q, n = self.plane_of(x)
+                ok, d = self.exact(q, n)
                 if d is None:
                     break
                 if ok:
                     accepted = (q, n, d, it + 1)
                     break
-                if final and (d["bad_hi"].any() or d["bad_lo"].any()) and not len(d["bad_f"]):
+                if self.final and (d["bad_hi"].any() or d["bad_lo"].any()) and not len(d["bad_f"]):
                     k = d["k"]
                     raise InfeasibleSequence(
                         f"layer {i}: the last layer over the top would be {k.min():.3f}–{k.max():.3f} mm thick, outside "
                         f"[{kmin:g}, {kmax:g}] mm", layer=i, k_min=float(k.min()), k_max=float(k.max()))
-                add_band(d["pts"][d["bad_lo"]], d["pts"][d["bad_hi"]], d["s_fac"])
+                self.add_band(d["pts"][d["bad_lo"]], d["pts"][d["bad_hi"]], d["s_fac"])
                 if len(d["bad_f"]):
-                    flagged.append(d["bad_f"])
-                    add_cone(bp.face_normals[d["bad_f"]], d["s_fac"])
+                    self.flagged.append(d["bad_f"])
+                    self.add_cone(self.bp.face_normals[d["bad_f"]], d["s_fac"])
                 if d["above0"].any():
-                    add_band(seg0.edge_points[d["above0"]], np.zeros((0, 3)), d["s_fac"])
+                    self.add_band(self.seg0.edge_points[d["above0"]], np.zeros((0, 3)), d["s_fac"])
                 for d_a, c_a in d["bad_reach"]:
-                    add_cone(d_a[None, :], d["s_fac"], -c_a)
+                    self.add_cone(d_a[None, :], d["s_fac"], -c_a)
                 if d["bad_top"] is not None:
-                    x_t, y_t = xy(np.asarray(d["bad_top"], float)[None, :])
-                    h_t = float((np.asarray(d["bad_top"], float) - p0) @ n0)
-                    cuts.add(np.array([[1.0, x_t[0], y_t[0]]]), np.array([h_t - 1.5 * kmin - oh - eps_k]))
-            if accepted is None and not final:
+                    x_t, y_t = self.xy(np.asarray(d["bad_top"], float)[None, :])
+                    h_t = float((np.asarray(d["bad_top"], float) - s.p0) @ s.n0)
+                    self.cuts.add(np.array([[1.0, x_t[0], y_t[0]]]), np.array([h_t - 1.5 * kmin - self.oh - eps_k]))
+            self.x_last = x_last
+            if accepted is None and not self.final:
                 # the facets a layer deposits depend on where its plane lies (a thin slot can be
                 # crossed in one layer but not entered): scan the offset at search_tolerance steps
-                accepted = _scan_offsets(plane_of, exact, x_last, n0, u, v, kmin, kmax, p.search_tolerance,
-                                         cone_ms, alpha_eff, step)
-                lp_solves += 1
+                accepted = _scan_offsets(self.plane_of, self.exact, x_last, s.n0, self.u, self.v, kmin, kmax,
+                                         s.p.search_tolerance, cone_ms, s.alpha_eff, self.step)
+                s.lp_solves += 1
             if accepted is not None:
                 break
-        if accepted is None:
-            extra = np.unique(np.concatenate(flagged)) if flagged else np.zeros(0, np.int64)
-            in_way = np.setdiff1d(np.concatenate([nb, extra]), noise_b)
-            err = _infeasible(i, bp, p0, n0, in_way, alpha_eff, kmin, kmax, lo_pts, hi_pts, whole=part,
-                              reach=ahead.get(i))
-            target, need = _needed_direction(bp.face_normals[in_way], alpha_eff, ahead.get(i, []), n0)
-            if target is None and ahead.get(i):
-                # the reach constraints recorded for this layer contradict each other or its facets
-                # (recorded while earlier plans put their layers elsewhere): forget those from here
-                # on and start the backward pass afresh from what this layer's facets need
-                for j in [j for j in ahead if j >= i]:
-                    del ahead[j]
-                target, need = _needed_direction(bp.face_normals[in_way], alpha_eff, [], n0)
-            allow = err.details.get("tilt_allowed_deg", 0.0)
-            if checks[0] >= budget and not support:
-                raise InfeasibleSequence(err.message + f" (the search spent its budget of {budget} plane checks on "
-                                         f"re-plans and steering before this layer)",
-                                         **err.details, search_budget_spent=True, plane_checks=checks[0])
-            spent = checks[0] >= budget
-            # a bend that turns faster than the band allows can be anticipated; a ledge cannot
-            if (not spent and target is not None and i > 0 and backtracks < MAX_BACKTRACKS and need > 1e-6
-                    and need <= lead_ratio * allow):
-                backtracks += 1
-                fails[i] = fails.get(i, 0) + 1
-                # the demand profile: what the facets above need, station by station, so the whole
-                # turn ahead is anticipated at once, not one failure at a time
-                profile = (_demand_profile(part, p0, n0, o, span_prev, alpha_eff, kmax, plate_faces(part, p.plate_contact))
-                           if fails[i] == 1 else None)
-                back = _reach_back(ahead, i, target, need, allow, fails[i] - 1, profile=profile)
-                del layers[i - back:]
-                ledger.truncate(len(layers))
-                p0, n0, t0, V0 = _state_after(layers, plate)
-                if progress is not None:
-                    progress(height_fraction(p0),
-                             f"layer {i}: needs {need:.2f}° of tilt, the band allows {allow:.2f}° a layer; "
-                             f"re-planning from layer {i - back} to reach that direction in time")
-                continue
-            # a thin feature (a slot or ledge a parallel plane has to enter): steer the layers before it
-            # towards slightly tilted directions, one candidate at a time, and re-plan from there
-            # candidates around the direction the layer had when it was first blocked (not around an
-            # already steered one, which would make the search wander)
-            cand = _steer_candidates(steer_base.setdefault(i, n0.copy()))
-            k_try = hint_tries.get(i, 0)
-            if (not spent and i > 0 and k_try < len(cand) and backtracks < MAX_BACKTRACKS + len(cand)
-                    and steer_attempts < MAX_STEER_ATTEMPTS):
-                hint_tries[i] = k_try + 1
-                steer_attempts += 1
-                backtracks += 1
-                back = int(min(i, STEER_BACK))
-                for j in range(i - back, i + STEER_AFTER):
-                    hint[j] = cand[k_try]
-                del layers[i - back:]
-                ledger.truncate(len(layers))
-                p0, n0, t0, V0 = _state_after(layers, plate)
-                if progress is not None:
-                    progress(height_fraction(p0),
-                             f"layer {i}: blocked by a thin feature; trying a steered direction "
-                             f"({k_try + 1}/{len(cand)}) from layer {i - back}")
-                continue
-            if not support:
-                raise err
-            # spec §2c: no support-free plane here; lay the layer parallel to the one below and
-            # leave what it deposits beyond the overhang limit to support material
-            over_ok[0] = tolerant[0] = True
-            accepted = _parallel_plane(plane_of, exact, kmin, kmax, eps_k, oh, h_top if top_v is not None else None)
-            over_ok[0] = False
-            if accepted is None:
-                raise err
-            for j in [j for j in ahead if j >= i]:
-                del ahead[j]
-            for j in [j for j in hint if j >= i]:
-                del hint[j]
-            supported_layers += 1
-        q, n, d, iters = accepted
-        if step < tan_step:
-            w = n / float(n @ n0)
-            if max(abs(float(w @ u)), abs(float(w @ v))) >= step * (1 - 1e-6):
-                full_step = True          # the narrow trust region bound the solution: solve again in full
-                continue
-        full_step = False
-        segP, k, dots = d["segP"], d["k"], d["dots"]
-        pts_sec = segP.edge_points
-        span_prev = float(np.ptp(pts_sec @ np.column_stack([u, v]), axis=0).max()) if len(pts_sec) else None
-        if skeleton.guide == "volume":
-            # no single-branch skeleton: t is the volume fraction below the plane (spec §2)
-            origin = q
-            V = (below_sums[0] - origin @ below_sums[1]) / 6.0 + volume_below(bp, origin, n)
-            t = max(V / part.volume, t0 + 1e-9)
-        else:
-            t = skeleton.first_crossing(q, n, t0)
-            if t is None or t <= t0:
-                t = t0 + 1e-6
-                origin = q
-            else:
-                origin = skeleton(t)[0]
-                origin = origin - ((origin - q) @ n) * n
-            V = (below_sums[0] - origin @ below_sums[1]) / 6.0 + volume_below(bp, origin, n)
-        polys, _ = section_polygons(bp, origin, n)
-        worst = float(np.degrees(np.arcsin(np.clip(-dots.min(), -1, 1))) - p.overhang_angle) if len(dots) else -90.0
-        layer = Layer(index=i, t=float(t), origin=origin, normal=n, k_min=float(k.min()), k_max=float(k.max()),
-                      volume=float(V - V0), polygons=polys, cone_ok=bool(len(dots) == 0 or dots.min() >= -sin_alpha),
-                      overhang_worst_deg=worst, iterations=iters, extras={"V_below": V})
-        layers.append(layer)
-        if len(d["bad_f"]):
-            layer.extras["supported_facets"] = int(len(d["bad_f"]))
-        if len(d["noise"]):
-            ledger.commit(fid_b[d["noise"]], n, i)
-            layer.extras["noise_facets"] = int(len(d["noise"]))
-        if progress is not None:
-            frac = height_fraction(origin)
-            progress(frac, f"layer {i}: t={t:.4f} tilt={math.degrees(math.acos(np.clip(n[2], -1, 1))):.2f}° "
-                           f"k=[{k.min():.3f}, {k.max():.3f}]")
-        p0, n0, t0, V0 = origin, n, float(t), V
-        if final or (grid.height_bounds(q, n)[0] <= tol.top and grid.highest(part, q, n)[0] <= tol.top + 1e-9):
-            break
-    # normalise t so the last layer sits at t = 1 when the tip extension was used
-    stats = {"layers": len(layers), "lp_solves": lp_solves, "backtracks": backtracks, "steer_attempts": steer_attempts,
-             "plane_checks": checks[0], "supported_layers": supported_layers,
-             "seconds": time.perf_counter() - t_start,
-             "t_last": layers[-1].t if layers else 0.0}
-    return SequenceResult(layers=layers, stats=stats)
+        return accepted
+
+    def on_trust_edge(self, accepted) -> bool:
+        """Whether the accepted plane lies on the edge of a narrowed trust region (the step is then
+        solved again over the full one)."""
+        if self.step >= self.s.tan_step:
+            return False
+        n = accepted[1]
+        w = n / float(n @ self.s.n0)
+        return max(abs(float(w @ self.u)), abs(float(w @ self.v))) >= self.step * (1 - 1e-6)
 
 
 def _parallel_plane(plane_of, exact, kmin: float, kmax: float, eps_k: float, oh: float, h_top: float | None,
