@@ -172,13 +172,7 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
             hcheck = verify_hollow(layers, hol, params)
         done("hollow", t, f"{params.hollow_mode}: {100 * hcheck['hollow_volume'] / intake.part.volume:.1f} % hollow, "
                           f"floor {hol.floor_layers}, roof {hol.roof_layers} layers")
-        seg_docs = None
-        if segplan is not None:
-            seg_docs = []
-            for s, a in zip(segplan.segments, asm.docs):
-                name = artefacts.SEGMENT_MESH.format(s.index)
-                files[f"segment_{s.index}"] = artefacts.write_segment_mesh(out / name, s.mesh)
-                seg_docs.append({**a, "mesh": name})
+        seg_docs = None if segplan is None else _write_segment_meshes(out, segplan, asm.docs, files)
         layers_doc = artefacts.layers_doc(intake, params, layers, [h.material for h in hol.layers],
                                           [h.region for h in hol.layers], support=sp.polygons if sp.any else None,
                                           segments=seg_docs)
@@ -387,6 +381,16 @@ def _orient_and_sequence(intake: Intake, params: PlanParams, stage, done, say, t
     msg = first_exc.message + (f" [{len(tried)} orientations considered; {others}]" if len(tried) > 1 else "")
     err = InfeasibleSequence(msg, **first_exc.details, orientation_candidates=tried)
     raise err
+
+
+def _write_segment_meshes(out: Path, segplan: SegmentPlan, docs: list[dict], files: dict) -> list[dict]:
+    """Each segment's closed sub-mesh as a plan file (spec §3b); its ``segments`` entries."""
+    seg_docs = []
+    for s, a in zip(segplan.segments, docs):
+        name = artefacts.SEGMENT_MESH.format(s.index)
+        files[f"segment_{s.index}"] = artefacts.write_segment_mesh(out / name, s.mesh)
+        seg_docs.append({**a, "mesh": name})
+    return seg_docs
 
 
 def _segments_report(segplan: SegmentPlan, docs: list[dict]) -> dict:
