@@ -15,15 +15,23 @@ first collision found: its waypoint, layer, link and what it would hit.
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from . import ur5
 from .arm import Cell, Clearance, Printed, sweep
 
 #: waypoints solved per inverse-kinematics batch
 IK_CHUNK = 20_000
+#: the robot moves between waypoints in straight lines (moveL, servoL), so the joints between two
+#: waypoints are those of the poses along the line: a path is solved at least this densely (mm,
+#: degrees). Two far-apart waypoints whose joints differ by more than ``max_joint_step`` are then
+#: a configuration flip only when the poses between them show one
+DENSE_MM = 5.0
+DENSE_DEG = 2.0
 
 
 def branch_name(k: int) -> str:
@@ -78,15 +86,80 @@ def branch_of(T_flange: np.ndarray, q: np.ndarray, dh: ur5.Ur5Dh = ur5.UR5) -> i
     return int(np.argmin(d))
 
 
+def densify(flange: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The flange path (n, 4, 4) with poses inserted along every segment longer than DENSE_MM or
+    turning by more than DENSE_DEG (positions linear, rotations slerped): ``(dense (m, 4, 4),
+    owner (m,), at (n,))``, where ``owner[j]`` is the waypoint whose incoming segment dense pose j
+    lies on (a waypoint owns itself) and ``at[i]`` is waypoint i's index in the dense path (its
+    pose there is the original, bit for bit)."""
+    n = len(flange)
+    ident = np.arange(n)
+    if n < 2:
+        return flange, ident, ident
+    pos = flange[:, :3, 3]
+    dist = np.linalg.norm(np.diff(pos, axis=0), axis=1)
+    rot = Rotation.from_matrix(flange[:, :3, :3])
+    rel = (rot[:-1].inv() * rot[1:]).as_rotvec()
+    turn = np.degrees(np.linalg.norm(rel, axis=1))
+    steps = np.maximum(np.ceil(dist / DENSE_MM), np.ceil(turn / DENSE_DEG)).astype(np.int64).clip(min=1)
+    if np.all(steps == 1):
+        return flange, ident, ident
+    counts = np.r_[1, steps]                         # dense poses per waypoint: its segment's, itself last
+    owner = np.repeat(ident, counts)
+    at = np.cumsum(counts) - 1
+    f = (np.arange(len(owner)) - (at - counts + 1)[owner] + 1) / counts[owner]
+    prev = np.maximum(owner - 1, 0)
+    dense = np.tile(np.eye(4), (len(owner), 1, 1))
+    dense[:, :3, 3] = pos[prev] + f[:, None] * (pos[owner] - pos[prev])
+    seg = np.r_[np.zeros((1, 3)), rel]               # the rotation into each waypoint from the one before
+    dense[:, :3, :3] = (rot[prev] * Rotation.from_rotvec(f[:, None] * seg[owner])).as_matrix()
+    dense[at] = flange
+    return dense, owner, at
+
+
 def plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.ndarray,
                     printed: Printed | None = None, describe=None, start_move: bool = True) -> JointPath:
     """A joint path through ``flange`` (n, 4, 4) mm from ``q_start`` with ``cal``'s limits and
     thresholds, every link clear of ``cell`` and of ``printed`` (see the module docstring).
     ``layer`` (n,) is each waypoint's layer; ``describe(i)`` may name waypoint i in messages;
     ``start_move``: check the joint move from ``q_start`` to the first waypoint too (the agent
-    checks its own first motions separately)."""
+    checks its own first motions separately).
+
+    The path is solved on its dense form (:func:`densify`: the poses the straight moves pass
+    through); the result speaks of the given waypoints: ``q`` at them, ``joint_step`` the largest
+    step on the way to each, ``measures`` the smallest along it, ``waypoint`` and ``index`` the
+    waypoint moved to. ``preflight`` is the dense path's."""
     layer = np.asarray(layer)
     name = describe or (lambda i: f"waypoint {i} (layer {int(layer[i])})")
+    dense, owner, at = densify(np.asarray(flange, float))
+    if len(dense) == len(flange):
+        return _plan_joint_path(flange, q_start, cal, cell, layer, printed, name, start_move)
+
+    between = np.ones(len(dense), bool)
+    between[at] = False
+    jp = _plan_joint_path(dense, q_start, cal, cell, layer[owner], printed, lambda j: name(int(owner[j])),
+                          start_move, between)
+    if jp.waypoint is not None:
+        jp.waypoint = int(owner[jp.waypoint])
+    if jp.index is not None:
+        jp.index = owner[jp.index]
+    for d in jp.dropped:
+        d["waypoint"] = int(owner[d["waypoint"]])
+    if jp.q is not None:
+        first = at - np.r_[1, np.diff(at)] + 1
+        jp.joint_step = np.maximum.reduceat(np.nan_to_num(jp.joint_step, nan=-np.inf), first)
+        jp.joint_step[~np.isfinite(jp.joint_step)] = np.nan
+        jp.measures = {k: np.minimum.reduceat(v, first) for k, v in jp.measures.items()}
+        jp.q = jp.q[at]
+    return jp
+
+
+def _plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.ndarray,
+                     printed: Printed | None, name, start_move: bool,
+                     between: np.ndarray | None = None) -> JointPath:
+    """:func:`plan_joint_path` on a path as given; ``between`` marks the poses that lie on the
+    way to a waypoint (named "on the way to" it)."""
+    on_way = (lambda i: False) if between is None else (lambda i: bool(between[i]))
     limits = None if cal.joint_limits is None else np.asarray(cal.joint_limits, float)
     q_start = np.asarray(q_start, float)
     if start_move:                                     # the start itself must be clear
@@ -111,8 +184,11 @@ def plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.ndar
             if not pf.all_ok:
                 j = int(pf.first_failure)
                 i = a + j
+                # the preflight counts waypoints from its chunk's start: name the one before instead
+                detail = re.sub(r"from waypoint \d+", "from the pose before", pf.describe(j).split(": ", 1)[-1])
                 failed = JointPath(False, reason=str(pf.reason[j]), waypoint=i, preflight=pf,
-                                   message=f"{name(i)}: " + pf.describe(j).split(": ", 1)[-1] + _tail(pf),
+                                   message=("on the way to " if on_way(i) else "") + f"{name(i)}: " + detail
+                                           + _tail(pf),
                                    dropped=dropped)
                 break
             qs.append(pf.q)
@@ -137,7 +213,7 @@ def plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.ndar
         s, j = hit
         i = int(I[s])
         k = branch_of(flange[i], q[i], cell.dh)
-        moving = "on the way to " if not np.allclose(Q[s], q[i]) else "at "
+        moving = "on the way to " if on_way(i) or not np.allclose(Q[s], q[i]) else "at "
         msg = f"{moving}{name(i)}: {cl.describe(s, j)}"
         dropped.append({"branch": k, "waypoint": i, "layer": int(layer[i]), "link": cell.names[j],
                         "what": cell.obstacle_names[int(cl.what[s, j])], "message": msg})

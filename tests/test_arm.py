@@ -241,3 +241,38 @@ def test_the_agent_refuses_an_approach_through_an_obstacle(program):
     with pytest.raises(Refused) as exc:
         check_approach(p, cal, far, q[0], 0)
     assert exc.value.code == "arm_collision" and "light curtain post" in exc.value.message
+
+
+def test_densify_keeps_the_waypoints_and_bounds_the_steps():
+    from planner.arm_path import DENSE_DEG, DENSE_MM, densify
+    from scipy.spatial.transform import Rotation
+    T = _line_path(Ur5Calibration(), n=3)                       # two 150 mm moves
+    T[2, :3, :3] = T[2, :3, :3] @ Rotation.from_euler("x", 9.0, degrees=True).as_matrix()
+    dense, owner, at = densify(T)
+    assert np.array_equal(dense[at], T) and np.array_equal(owner[at], np.arange(3))
+    assert np.all(np.diff(owner) >= 0) and owner[0] == 0
+    step = np.linalg.norm(np.diff(dense[:, :3, 3], axis=0), axis=1)
+    assert step.max() <= DENSE_MM + 1e-9 and len(dense) >= 3 + 2 * (150 / DENSE_MM - 1)
+    R = Rotation.from_matrix(dense[:, :3, :3])
+    assert np.degrees((R[:-1].inv() * R[1:]).magnitude()).max() <= DENSE_DEG + 1e-9
+    assert len(densify(T[:1])[0]) == 1
+
+
+def test_a_long_straight_move_is_not_a_joint_jump():
+    """branches_70 (2026-12-18) was refused at layer 0 for a 'joint jump' between the two ends of a
+    long print move: the joints did change by more than max_joint_step, but continuously along
+    the straight line the robot moves on. The path is now solved through the line's poses; the
+    step reported for the far waypoint is the largest one on the way to it."""
+    cal = Ur5Calibration()
+    P = ur5.pose_to_matrix(np.asarray(cal.plate_pose, float))
+    C = np.tile(np.eye(4), (2, 1, 1))
+    C[:, :3, :3] = np.diag([1.0, -1.0, -1.0])
+    C[:, :3, 3] = [[-100.0, -100.0, 0.3], [100.0, 100.0, 0.3]]
+    T = ur5.flange_from_tcp(P @ C, ur5.pose_to_matrix(np.asarray(cal.tool_offset, float)))
+    q = np.array([ur5.ik(t)[0][np.argmin(np.linalg.norm(ur5.wrap_to_pi(ur5.ik(t)[0] - cal.q_start), axis=1))]
+                  for t in T])
+    assert np.abs(ur5.wrap_to_pi(q[1] - q[0])).max() > cal.max_joint_step     # the old check's jump
+    res = plan_joint_path(T, cal.q_start, cal, Cell.from_calibration(cal), np.zeros(2, int))
+    assert res.ok, res.message
+    assert res.q.shape == (2, 6) and 0 < res.joint_step[1] <= 0.05
+    assert np.allclose(ur5.fk(res.q[1]), T[1], atol=1e-6)
