@@ -244,8 +244,9 @@ def test_the_agent_refuses_an_approach_through_an_obstacle(program):
 
 
 def test_densify_keeps_the_waypoints_and_bounds_the_steps():
-    from planner.arm_path import DENSE_DEG, DENSE_MM, densify
     from scipy.spatial.transform import Rotation
+
+    from planner.arm_path import DENSE_DEG, DENSE_MM, densify
     T = _line_path(Ur5Calibration(), n=3)                       # two 150 mm moves
     T[2, :3, :3] = T[2, :3, :3] @ Rotation.from_euler("x", 9.0, degrees=True).as_matrix()
     dense, owner, at = densify(T)
