@@ -96,19 +96,24 @@ def patch_is_narrow(tri: np.ndarray, normals: np.ndarray, feature: float) -> boo
     area2 = np.abs(e[:, 0, 0] * e[:, 2, 1] - e[:, 0, 1] * e[:, 2, 0])
     if (area2 > 0.5 * feature * (1 + 1e-6) * per + 1e-12).any():
         return False
-    polys = shapely.polygons(np.concatenate([xy, xy[:, :1]], axis=1))
+    rings = np.concatenate([xy, xy[:, :1]], axis=1)
+    if len(xy) > WINDOW:
+        # windows first, each built from its own facets only (building every facet's polygon of a
+        # patch of 10⁵ facets, on each plane check, was itself the cost)
+        cen = xy.mean(axis=1)
+        seeds = np.unique(np.linspace(0, len(cen) - 1, WINDOWS).round().astype(np.int64))
+        _, near = cKDTree(cen).query(cen[seeds], k=WINDOW)
+        for idx in near:
+            win = shapely.polygons(rings[idx])
+            win = win[shapely.area(win) > 0]
+            if len(win) and not shapely.union_all(shapely.make_valid(win)).buffer(-0.5 * feature).is_empty:
+                return False
+    polys = shapely.polygons(rings)
     keep = shapely.area(polys) > 0
-    polys, cen = polys[keep], xy.mean(axis=1)[keep]
+    polys = polys[keep]
     if not len(polys):
         return True
-    if len(polys) > WINDOW:
-        tree = cKDTree(cen)
-        seeds = np.unique(np.linspace(0, len(cen) - 1, WINDOWS).round().astype(np.int64))
-        _, near = tree.query(cen[seeds], k=WINDOW)
-        for idx in near:
-            part = shapely.union_all(shapely.make_valid(polys[idx]))
-            if not part.buffer(-0.5 * feature).is_empty:
-                return False
+    if len(xy) > WINDOW:
         return not _disc_in_cells(polys, xy[keep], feature)
     region = shapely.union_all(shapely.make_valid(polys))
     return bool(region.buffer(-0.5 * feature).is_empty)
