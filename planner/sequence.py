@@ -316,7 +316,7 @@ class SequenceSearch:
         # spec §2c: no support-free plane here; lay the layer parallel to the one below and
         # leave what it deposits beyond the overhang limit to support material
         self.over_ok = self.tolerant = True
-        accepted = _parallel_plane(st.plane_of, st.exact, self.kmin, self.kmax, self.eps_k, st.oh,
+        accepted = _parallel_plane(st.plane_of, st.exact_lazy, self.kmin, self.kmax, self.eps_k, st.oh,
                                    st.h_top if st.top_v is not None else None)
         self.over_ok = False
         if accepted is None:
@@ -508,8 +508,13 @@ class LayerStep:
             q = q + (top - tol.top) * n
         return q, n
 
-    def exact(self, q, n):
-        """Exact check of the plane (q, n): returns (ok, data)."""
+    def exact(self, q, n, lazy: bool = False):
+        """Exact check of the plane (q, n): returns (ok, data).
+
+        ``lazy`` (the offset scan and the support fallback, which read the data of a passing plane
+        only): a failing plane is returned as ``(False, None)`` at its first failing check, the
+        cheapest first, and the noise question stops at the first real overhang (the verdict is
+        the same; at a million faces the narrow-patch test on every scanned plane was the cost)."""
         s, bp = self.s, self.bp
         p0, n0, kmin, kmax, eps_k = s.p0, s.n0, s.kmin, s.kmax, s.eps_k
         s.checks += 1
@@ -522,23 +527,8 @@ class LayerStep:
         k = ((pts - p0) @ n0) * s_fac
         bad_hi = k > kmax - 0.5 * eps_k
         bad_lo = k < kmin + 0.5 * eps_k
-        # facets deposited by this layer: between the planes and near its section
-        cent = bp.centroids
-        between = (((cent - p0) @ n0) >= -1e-3) & (((cent - q) @ n) <= 1e-3) & self.real_b
-        idx = np.flatnonzero(between)
-        if len(idx):
-            d_near = cKDTree(pts).query(cent[idx], distance_upper_bound=kmax + 3 * s.edge_len)[0]
-            idx = idx[np.isfinite(d_near)]
-        dots = bp.face_normals[idx] @ n
-        bad_f = dots < -s.sin_eff + 0.5 * tol.cone
-        noise = np.zeros(0, np.int64)
-        if s.tolerant and bad_f.any():
-            # spec §2 rule 2: overhanging facets that form, with those of the layers before, only
-            # patches narrower than overhang_feature are tessellation noise
-            cand = idx[bad_f]
-            narrow = s.ledger.narrow(self.fid_b[cand], n)
-            noise = cand[narrow]
-            bad_f[np.flatnonzero(bad_f)[narrow]] = False
+        if lazy and (bad_hi.any() or bad_lo.any()):
+            return False, None
         # the previous section must lie below P (planes do not cross in the part)
         seg0 = self.seg0
         above0 = ((seg0.edge_points - q) @ n) >= 0 if self.i > 0 else np.zeros(len(seg0.edge_points), bool)
@@ -551,11 +541,40 @@ class LayerStep:
             rem, v_top = s.grid.highest(s.part, q, n)
             if tol.top < rem < kmin + tol.top + 2 * eps_k:
                 bad_top = v_top
+        if lazy and (above0.any() or bad_top is not None or (not s.over_ok and bad_reach)):
+            return False, None
+        # facets deposited by this layer: between the planes and near its section
+        cent = bp.centroids
+        between = (((cent - p0) @ n0) >= -1e-3) & (((cent - q) @ n) <= 1e-3) & self.real_b
+        idx = np.flatnonzero(between)
+        if len(idx):
+            d_near = cKDTree(pts).query(cent[idx], distance_upper_bound=kmax + 3 * s.edge_len)[0]
+            idx = idx[np.isfinite(d_near)]
+        dots = bp.face_normals[idx] @ n
+        bad_f = dots < -s.sin_eff + 0.5 * tol.cone
+        noise = np.zeros(0, np.int64)
+        if lazy and not s.over_ok and bad_f.any() and not s.tolerant:
+            return False, None
+        if s.tolerant and bad_f.any():
+            # spec §2 rule 2: overhanging facets that form, with those of the layers before, only
+            # patches narrower than overhang_feature are tessellation noise
+            cand = idx[bad_f]
+            if lazy and not s.over_ok:
+                if not s.ledger.all_narrow(self.fid_b[cand], n):
+                    return False, None
+                narrow = np.ones(len(cand), bool)
+            else:
+                narrow = s.ledger.narrow(self.fid_b[cand], n)
+            noise = cand[narrow]
+            bad_f[np.flatnonzero(bad_f)[narrow]] = False
         ok = not (bad_hi.any() or bad_lo.any() or above0.any() or bad_top is not None
                   or (not s.over_ok and (bad_f.any() or bad_reach)))
         return ok, dict(segP=segP, sP=sP, k=k, dots=dots, pts=pts, bad_hi=bad_hi, bad_lo=bad_lo,
                         bad_f=idx[bad_f], noise=noise, above0=above0, s_fac=s_fac, bad_reach=bad_reach,
                         bad_top=bad_top)
+
+    def exact_lazy(self, q, n):
+        return self.exact(q, n, lazy=True)
 
     def solve(self):
         """The LP with exact-check cuts, then the offset scan; strictly first, then with the
@@ -565,7 +584,7 @@ class LayerStep:
         accepted = None
         if s.thin_first and s.support and i == 0:
             s.over_ok = s.tolerant = True
-            accepted = _parallel_plane(self.plane_of, self.exact, kmin, kmax, eps_k, self.oh, None,
+            accepted = _parallel_plane(self.plane_of, self.exact_lazy, kmin, kmax, eps_k, self.oh, None,
                                        ks=[kmin + 2 * eps_k])
             s.over_ok = False
         s.tolerant = False
@@ -629,7 +648,7 @@ class LayerStep:
             if accepted is None and not self.final:
                 # the facets a layer deposits depend on where its plane lies (a thin slot can be
                 # crossed in one layer but not entered): scan the offset at search_tolerance steps
-                accepted = _scan_offsets(self.plane_of, self.exact, x_last, s.n0, self.u, self.v, kmin, kmax,
+                accepted = _scan_offsets(self.plane_of, self.exact_lazy, x_last, s.n0, self.u, self.v, kmin, kmax,
                                          s.p.search_tolerance, cone_ms, s.alpha_eff, self.step)
                 s.lp_solves += 1
             if accepted is not None:

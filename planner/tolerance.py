@@ -172,26 +172,39 @@ def overhang_patches(part: Part, faces: np.ndarray, normals: np.ndarray, layers:
                      feature: float) -> list[Patch]:
     """Group the overhanging ``faces`` (with their layers' ``normals`` and ``layers``) into
     edge-connected patches and classify each as narrow (noise) or a real overhang."""
-    faces = np.asarray(faces, np.int64)
-    if not len(faces):
-        return []
-    order = np.argsort(faces)
-    faces, normals, layers = faces[order], np.asarray(normals)[order], np.asarray(layers)[order]
-    sub = face_adjacency(part)[faces][:, faces]
-    _, label = connected_components(sub, directed=False)
-    # the patches in label order, each's faces ascending (its lowest-numbered face first)
-    by = np.argsort(label, kind="stable")
-    starts = np.flatnonzero(np.r_[True, label[by][1:] != label[by][:-1]])
-    ends = np.r_[starts[1:], len(by)]
-    tri_all = part.triangles[faces[by]]
-    verdict = _screen(tri_all, normals[by], starts, feature)
-    out = []
-    for k, (a, b) in enumerate(zip(starts, ends)):
-        sel = by[a:b]
-        fs = faces[sel]
-        narrow = bool(verdict[k]) if verdict[k] >= 0 else patch_is_narrow(tri_all[a:b], normals[sel], feature)
-        out.append(Patch(faces=fs, layers=layers[sel], narrow=narrow))
-    return out
+    g = _PatchGroups(part, faces, normals, feature)
+    layers = np.asarray(layers)[g.order] if len(g.faces) else np.zeros(0, np.int64)
+    return [Patch(faces=g.faces[sel], layers=layers[sel], narrow=g.narrow(k)) for k, sel in enumerate(g.members)]
+
+
+class _PatchGroups:
+    """The patches of a facet set (each's faces ascending: its lowest-numbered face first), with
+    the screen's verdicts (:func:`_screen`); :meth:`narrow` decides one patch."""
+
+    def __init__(self, part: Part, faces: np.ndarray, normals: np.ndarray, feature: float) -> None:
+        faces = np.asarray(faces, np.int64)
+        self.order = np.argsort(faces)
+        self.faces, self.normals = faces[self.order], np.asarray(normals)[self.order]
+        self.feature = feature
+        self.members: list[np.ndarray] = []
+        if not len(faces):
+            return
+        sub = face_adjacency(part)[self.faces][:, self.faces]
+        _, label = connected_components(sub, directed=False)
+        # the patches in label order, each's faces ascending
+        by = np.argsort(label, kind="stable")
+        starts = np.flatnonzero(np.r_[True, label[by][1:] != label[by][:-1]])
+        ends = np.r_[starts[1:], len(by)]
+        self.tri = part.triangles[self.faces[by]]
+        self.spans = list(zip(starts, ends))
+        self.members = [by[a:b] for a, b in self.spans]
+        self.verdict = _screen(self.tri, self.normals[by], starts, feature)
+
+    def narrow(self, k: int) -> bool:
+        if self.verdict[k] >= 0:
+            return bool(self.verdict[k])
+        a, b = self.spans[k]
+        return patch_is_narrow(self.tri[a:b], self.normals[self.members[k]], self.feature)
 
 
 def _screen(tri: np.ndarray, normals: np.ndarray, starts: np.ndarray, feature: float) -> np.ndarray:
@@ -238,6 +251,12 @@ class OverhangLedger:
         self.has = np.zeros(len(part.faces), bool)
         self.count = 0
 
+    def _groups(self, fids: np.ndarray, n: np.ndarray) -> _PatchGroups:
+        # the ledger's faces reachable from the new ones through overhanging faces
+        allf = np.flatnonzero(grow(self.part, fids, self.has))
+        normals = np.where(np.isin(allf, fids)[:, None], n[None, :], self.normal[allf])
+        return _PatchGroups(self.part, allf, normals, self.feature)
+
     def narrow(self, fids: np.ndarray, n: np.ndarray) -> np.ndarray:
         """(k,) bool for the global faces ``fids`` deposited under ``n``: True where the patch
         each belongs to (with the ledger's faces) is narrow, i.e. tessellation noise."""
@@ -245,15 +264,29 @@ class OverhangLedger:
         fids = np.unique(orig)
         if not len(fids) or self.feature <= 0:
             return np.zeros(len(orig), bool)
-        # the ledger's faces reachable from the new ones through overhanging faces
-        allf = np.flatnonzero(grow(self.part, fids, self.has))
-        normals = np.where(np.isin(allf, fids)[:, None], n[None, :], self.normal[allf])
-        patches = overhang_patches(self.part, allf, normals, np.zeros(len(allf), np.int64), self.feature)
+        g = self._groups(fids, n)
         narrow_face = np.zeros(len(self.has), bool)
-        for pt in patches:
-            if pt.narrow:
-                narrow_face[pt.faces] = True
+        for k, sel in enumerate(g.members):
+            if g.narrow(k):
+                narrow_face[g.faces[sel]] = True
         return narrow_face[orig]
+
+    def all_narrow(self, fids: np.ndarray, n: np.ndarray) -> bool:
+        """``narrow(fids, n).all()``, stopping at the first real overhang (the patches the screen
+        decides first, then the largest): a plane check that only needs the verdict."""
+        fids = np.unique(np.asarray(fids, np.int64))
+        if not len(fids):
+            return True
+        if self.feature <= 0:
+            return False
+        g = self._groups(fids, n)
+        if (g.verdict == 0).any():
+            return False
+        undecided = [k for k in range(len(g.members)) if g.verdict[k] < 0]
+        for k in sorted(undecided, key=lambda k: -len(g.members[k])):
+            if not g.narrow(k):
+                return False
+        return True
 
     def commit(self, fids: np.ndarray, n: np.ndarray, layer: int) -> None:
         fids = np.asarray(fids, np.int64)
