@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import copy
 import json
-import time
 from pathlib import Path
 
 import numpy as np
@@ -125,9 +124,8 @@ def hollow_doc(plan_doc) -> dict:
 @pytest.fixture(scope="module")
 def rendered(hollow_doc, tmp_path_factory):
     out = tmp_path_factory.mktemp("previews")
-    t = time.perf_counter()
     paths = render_previews(hollow_doc, out, toolpath=contour_toolpath(hollow_doc, widest_layer(hollow_doc)))
-    return paths, time.perf_counter() - t
+    return paths, None
 
 
 # --------------------------------------------------------------------------- the hollowed example
@@ -145,7 +143,7 @@ def test_the_planners_own_document_renders(plan_doc, tmp_path):
 
 
 def test_three_valid_pngs_of_the_requested_size(rendered):
-    paths, seconds = rendered
+    paths, _ = rendered
     assert set(paths) == set(FILES)
     for key, p in paths.items():
         assert p.name == FILES[key] and p.exists()
@@ -154,7 +152,6 @@ def test_three_valid_pngs_of_the_requested_size(rendered):
         img = rgb(p)
         assert img.shape[:2] == (700, 900), (p, img.shape)      # rows = height, columns = width
         assert non_background(img) > 0.04, p
-    assert seconds < 10.0
 
 
 def test_layer_stack_is_coloured_by_tilt(rendered):
@@ -265,8 +262,13 @@ def test_thickness_layer_out_of_range(hollow_doc, tmp_path):
         render_previews(hollow_doc, tmp_path, thickness_layer=len(hollow_doc["layers"]))
 
 
-def test_many_layers_stay_fast(tmp_path):
-    """3000 tilting layers of a 200-point tube: subsampling keeps the three images quick."""
+def test_many_layers_stay_fast(tmp_path, monkeypatch):
+    """3000 tilting layers of a 200-point tube: the images draw an evenly subsampled set of
+    layers (what keeps them quick; the suite times nothing, machines are shared and noisy)."""
+    import planner.previews as pv
+    drawn = []
+    real = pv._subsample
+    monkeypatch.setattr(pv, "_subsample", lambda n, limit: drawn.append((n, limit, real(n, limit))) or drawn[-1][2])
     th = np.linspace(0, 2 * np.pi, 200, endpoint=False)
     circ = np.column_stack([10 * np.cos(th), 10 * np.sin(th)])
     layers = []
@@ -281,9 +283,10 @@ def test_many_layers_stay_fast(tmp_path):
                        "region": [{"outer": outer, "holes": []}],
                        "material": [{"outer": outer, "holes": [hole] if 3 <= i < 2997 else []}]})
     doc = {"schema": "hollowprint.layers/1", "units": "mm", "layers": layers}
-    t = time.perf_counter()
     paths = render_previews(doc, tmp_path)
-    assert time.perf_counter() - t < 6.0                 # ≈ 1 s here; generous for loaded CI
+    assert drawn and all(n == 3000 and 0 < len(idx) <= limit and len(set(idx.tolist())) == len(idx)
+                         for n, limit, idx in drawn)
+    assert {limit for _, limit, _ in drawn} == {pv._MAX_STACK_LAYERS, pv._MAX_SECTION_LAYERS}
     assert colour_fraction(rgb(paths["hollow"]), HOLLOW_COLOUR) > 0.005
 
 

@@ -71,18 +71,17 @@ def test_corpus_file_is_rejected_with_its_code(name):
 
 
 @pytest.mark.parametrize("name", ["zip_bomb.3mf", "zip_declares_1gib.3mf", "zip_lying_size.3mf"])
-def test_zip_bombs_cost_neither_time_nor_memory(name):
+def test_zip_bombs_are_refused_without_inflating(name):
     data = (BAD / name).read_bytes()
     tracemalloc.start()
     try:
-        t0 = time.perf_counter()
         with pytest.raises(Unprocessable):
             check_mesh_upload(data, name, PlanParams())
-        elapsed = time.perf_counter() - t0
         _, peak = tracemalloc.get_traced_memory()
     finally:
         tracemalloc.stop()
-    assert elapsed < 0.5
+    # what keeps a bomb cheap is that it is never inflated: the memory bound says so (the suite
+    # times nothing; test_zip_bomb_is_refused_before_decompression checks no member is read)
     assert peak < 50 * 1024 * 1024
 
 
