@@ -22,6 +22,13 @@ class Part:
     open_rims: int = 0            # number of boundary loops that were capped
     meta: dict = field(default_factory=dict)
 
+    def __post_init__(self) -> None:
+        # plain ndarrays, not trimesh's TrackedArray (a subclass whose every ufunc and fancy index
+        # goes through Python-level hashing hooks: a third of a small part's plane check was that)
+        self.vertices = np.asarray(self.vertices).view(np.ndarray)
+        self.faces = np.asarray(self.faces).view(np.ndarray)
+        self.virtual = np.asarray(self.virtual).view(np.ndarray)
+
     @cached_property
     def triangles(self) -> np.ndarray:
         """(m, 3, 3) float: the corners of every face."""

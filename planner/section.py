@@ -74,7 +74,7 @@ def section_segments(part: Part, origin, normal, s: np.ndarray | None = None,
     fv = part.faces[cf]                          # (k, 3)
     fe = part.face_edges[cf]                     # (k, 3) edge k joins corner k and k+1
     a = above[fv]
-    a_next = np.roll(a, -1, axis=1)
+    a_next = a[:, [1, 2, 0]]                     # the next corner's side (np.roll is slower)
     down = a & ~a_next                           # edge crossed from above to below
     up = ~a & a_next
     k = np.arange(len(cf))

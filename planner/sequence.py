@@ -408,6 +408,10 @@ class LayerStep:
         self.area0, self.mom0 = area0, mom0 = section_area_moments(seg0, p0, n0)
         self.o = o = p0 + (mom0[0] / area0) * u + (mom0[1] / area0) * v if area0 > 0 else seg0.a.mean(axis=0)
         self.cuts = _Cuts()
+        # planes the lazy check has rejected in this step, by (q, n): True for a reason the
+        # feature-size tolerance does not touch (thickness, crossing, top, reach), else the
+        # overhanging facets it found; the tolerant retry re-checks the same scan planes
+        self.rejected: dict[bytes, object] = {}
         # thickness band: the contours at heights k_min and k_max
         seg_lo = section_segments(bp, p0 + (kmin + eps_k) * n0, n0, s=h - (kmin + eps_k))
         seg_hi = section_segments(bp, p0 + (kmax - eps_k) * n0, n0, s=h - (kmax - eps_k))
@@ -518,6 +522,14 @@ class LayerStep:
         s, bp = self.s, self.bp
         p0, n0, kmin, kmax, eps_k = s.p0, s.n0, s.kmin, s.kmax, s.eps_k
         s.checks += 1
+        key = None
+        if lazy and not s.over_ok:
+            key = q.tobytes() + n.tobytes()
+            seen = self.rejected.get(key)
+            if seen is True or (seen is not None and not s.tolerant):
+                return False, None
+            if seen is not None and not s.ledger.all_narrow(self.fid_b[seen], n):
+                return False, None
         s_fac = 1.0 / float(n @ n0)
         sP = (bp.vertices - q) @ n
         segP = section_segments(bp, q, n, s=sP)
@@ -528,6 +540,8 @@ class LayerStep:
         bad_hi = k > kmax - 0.5 * eps_k
         bad_lo = k < kmin + 0.5 * eps_k
         if lazy and (bad_hi.any() or bad_lo.any()):
+            if key is not None:
+                self.rejected[key] = True
             return False, None
         # the previous section must lie below P (planes do not cross in the part)
         seg0 = self.seg0
@@ -542,6 +556,8 @@ class LayerStep:
             if tol.top < rem < kmin + tol.top + 2 * eps_k:
                 bad_top = v_top
         if lazy and (above0.any() or bad_top is not None or (not s.over_ok and bad_reach)):
+            if key is not None:
+                self.rejected[key] = True
             return False, None
         # facets deposited by this layer: between the planes and near its section
         cent = bp.centroids
@@ -554,6 +570,7 @@ class LayerStep:
         bad_f = dots < -s.sin_eff + 0.5 * tol.cone
         noise = np.zeros(0, np.int64)
         if lazy and not s.over_ok and bad_f.any() and not s.tolerant:
+            self.rejected[key] = idx[bad_f]
             return False, None
         if s.tolerant and bad_f.any():
             # spec §2 rule 2: overhanging facets that form, with those of the layers before, only
@@ -561,6 +578,7 @@ class LayerStep:
             cand = idx[bad_f]
             if lazy and not s.over_ok:
                 if not s.ledger.all_narrow(self.fid_b[cand], n):
+                    self.rejected[key] = cand
                     return False, None
                 narrow = np.ones(len(cand), bool)
             else:

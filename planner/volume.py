@@ -37,8 +37,8 @@ def _clipped_det(part: Part, cf: np.ndarray, s: np.ndarray, p: np.ndarray) -> fl
     fv = part.faces[cf]
     c = part.vertices[fv] - p                        # (k, 3, 3) corners relative to the origin
     sv = s[fv]
-    sn = np.roll(sv, -1, axis=1)
-    cn = np.roll(c, -1, axis=1)
+    sn = sv[:, [1, 2, 0]]                            # the next corner's (np.roll is slower)
+    cn = c[:, [1, 2, 0]]
     keep_v = sv <= 0
     cross = (sv > 0) != (sn > 0)
     with np.errstate(divide="ignore", invalid="ignore"):
