@@ -37,12 +37,14 @@ a 1 m arm), well inside the clearance.
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError, cKDTree
 
 from . import ur5
+from .parallel import thread_map
 
 #: radius (mm) of each link's capsule (see the module docstring)
 LINK_RADII = {"base": 76.0, "shoulder": 62.0, "upper arm": 60.0, "elbow": 56.0, "forearm": 46.0,
@@ -287,9 +289,12 @@ class Cell:
         (with ``stop_at_failure`` only up to the chunk of the first configuration that fails)."""
         q = np.asarray(q, float).reshape(-1, 6)
         parts = []
-        for a in range(0, len(q), CHUNK):
-            parts.append(self._clearance_chunk(q[a:a + CHUNK], None if layer is None else layer[a:a + CHUNK], printed))
-            if stop_at_failure and np.any(parts[-1][0] < self.clearance - 1e-9):
+        chunks = thread_map(lambda a: self._clearance_chunk(q[a:a + CHUNK], None if layer is None else layer[a:a + CHUNK],
+                                                            printed), range(0, len(q), CHUNK))
+        for part in chunks:                 # in order (threads where parallel.threads allows)
+            parts.append(part)
+            if stop_at_failure and np.any(part[0] < self.clearance - 1e-9):
+                chunks.close()
                 break
         if not parts:
             L = len(self.links)
@@ -424,6 +429,7 @@ class Printed:
                 np.maximum.at(hi, k, arr)
         self._lo, self._hi = np.minimum.accumulate(lo, axis=0), np.maximum.accumulate(hi, axis=0)
         self._tree = None
+        self._lock = threading.Lock()
 
     @classmethod
     def from_tcp(cls, tcp_mm: np.ndarray, kind, layer, print_kind) -> Printed:
@@ -455,7 +461,18 @@ class Printed:
             out[a:a + block] = M.max(axis=1)
         return out
 
+    def __getstate__(self) -> dict:
+        return {k: v for k, v in self.__dict__.items() if k != "_lock"}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._lock = threading.Lock()
+
     def _beads(self):
+        with self._lock:                    # the clearance's chunks may run in threads
+            return self._beads_built()
+
+    def _beads_built(self):
         if self._tree is None:
             seg = self.b - self.a
             n = np.maximum(1, np.ceil(np.linalg.norm(seg, axis=1) / BEAD_SPACING_MM).astype(int))

@@ -10,14 +10,21 @@ The hollowing's slab bands (:func:`planner.hollow.slab_bands`) go through the sa
 pool is started when work is first sent to it (a refused plan never starts it) and shut down
 with the context. It is not used where processes cannot have children
 (a daemonic Celery pool process): there ``jobs`` must stay 1.
+
+Work whose inputs are large and whose inner loops are NumPy's (which releases the GIL), such as
+the arm's clearance over a million configurations, runs on :func:`thread_map` instead: chunks in
+threads of this process, no copies, results in order. :func:`threads` sets how many for a block
+(``hollowprint plan -j N`` sets N); outside it, one (the service's workers, the machine agent).
 """
 from __future__ import annotations
 
+import contextvars
 import math
 import multiprocessing as mp
 import os
-from collections.abc import Iterator
-from concurrent.futures import ProcessPoolExecutor
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from contextlib import contextmanager
 
 from .fanout import chunked_mapper
@@ -84,3 +91,44 @@ def local_pool(jobs: int) -> Iterator[LocalPool | None]:
         yield pool
     finally:
         pool.close()
+
+
+_THREADS: contextvars.ContextVar[int] = contextvars.ContextVar("hollowprint_plan_threads", default=1)
+
+
+@contextmanager
+def threads(n: int) -> Iterator[None]:
+    """Let :func:`thread_map` use ``n`` threads inside the block."""
+    token = _THREADS.set(max(1, int(n)))
+    try:
+        yield
+    finally:
+        _THREADS.reset(token)
+
+
+def thread_map(fn: Callable, items: Iterable) -> Iterator:
+    """``map(fn, items)`` in order, on the threads :func:`threads` allows (lazily: a consumer that
+    stops early cancels what has not started)."""
+    n = _THREADS.get()
+    items = list(items)
+    if n <= 1 or len(items) <= 1:
+        yield from map(fn, items)
+        return
+    window = 2 * n                          # in flight at once: bounds the results held and the waste on a stop
+    with ThreadPoolExecutor(max_workers=min(n, len(items))) as ex:
+        pending: deque = deque()
+        nxt = iter(items)
+        try:
+            for x in nxt:
+                pending.append(ex.submit(fn, x))
+                if len(pending) >= window:
+                    break
+            while pending:
+                r = pending.popleft().result()
+                for x in nxt:
+                    pending.append(ex.submit(fn, x))
+                    break
+                yield r
+        finally:
+            for f in pending:
+                f.cancel()

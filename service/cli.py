@@ -25,7 +25,7 @@ def _progress_printer(stream=sys.stderr):
 def cmd_plan(args) -> int:
     from planner.errors import PlanError
     from planner.machine_config import MachineConfig
-    from planner.parallel import default_jobs, local_pool
+    from planner.parallel import default_jobs, local_pool, threads
     from planner.params import PlanParams
     from planner.pipeline import plan_file
 
@@ -41,7 +41,7 @@ def cmd_plan(args) -> int:
     try:
         params = PlanParams.from_cli(args.param or [], args.params)
         machine = MachineConfig.from_file(args.machine)
-        with local_pool(jobs) as pool:
+        with local_pool(jobs) as pool, threads(jobs):
             res = plan_file(args.mesh, args.out, params, progress=None if args.quiet else _progress_printer(),
                             machine=machine, loops_mapper=None if pool is None else pool.loops_mapper,
                             pool_map=None if pool is None else pool.map)

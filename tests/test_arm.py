@@ -277,3 +277,43 @@ def test_a_long_straight_move_is_not_a_joint_jump():
     assert res.ok, res.message
     assert res.q.shape == (2, 6) and 0 < res.joint_step[1] <= 0.05
     assert np.allclose(ur5.fk(res.q[1]), T[1], atol=1e-6)
+
+
+def test_clearance_in_threads_is_the_sequential_one_bit_for_bit(monkeypatch):
+    """``hollowprint plan -j N`` checks the arm's clearance chunk by chunk in N threads: the
+    distances, what is nearest and where a stopping check stops are those of one thread."""
+    from planner import arm, parallel
+    from planner.arm import Printed
+    monkeypatch.setattr(arm, "CHUNK", 400)
+    cal = Ur5Calibration.model_validate({"cell": {"obstacles": [
+        {"name": "camera", "center": [150, -120, 483], "size": [40, 40, 40]}]}})
+    cell = Cell.from_calibration(cal)
+    q = np.asarray(cal.q_start) + RNG.normal(0.0, 0.35, (3000, 6))
+    layer = np.repeat(np.arange(30), 100)
+    tcp = ur5.fk(q[::10])                                       # beads along some of the poses
+    printed = Printed.from_tcp(tcp, np.ones(len(tcp), int), layer[::10], 1)
+    one = cell.clearance_of(q, layer, printed)
+    stop_one = cell.clearance_of(q, layer, printed, stop_at_failure=True)
+    assert (~one.ok).any() and one.ok.any()                      # both outcomes occur
+    with parallel.threads(3):
+        many = cell.clearance_of(q, layer, printed)
+        stop_many = cell.clearance_of(q, layer, printed, stop_at_failure=True)
+    assert np.array_equal(one.distance, many.distance) and np.array_equal(one.what, many.what)
+    assert len(stop_one.distance) < len(q)
+    assert np.array_equal(stop_one.distance, stop_many.distance) and np.array_equal(stop_one.what, stop_many.what)
+
+
+def test_thread_map_keeps_order_and_stops_early():
+    from planner import parallel
+    seen = []
+
+    def f(x):
+        seen.append(x)
+        return x * x
+    with parallel.threads(2):
+        assert list(parallel.thread_map(f, range(50))) == [x * x for x in range(50)]
+        g = parallel.thread_map(f, range(10_000))
+        assert next(g) == 0 and next(g) == 1
+        g.close()
+    assert len(seen) <= 50 + 2 + 2 * 2                           # no more than the window ran
+    assert list(parallel.thread_map(f, [])) == []
