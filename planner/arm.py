@@ -298,7 +298,7 @@ class Cell:
                 break
         if not parts:
             L = len(self.links)
-            return Clearance(np.zeros((0, L)), np.zeros((0, L), int), self)
+            return Clearance(np.zeros((0, L)), np.zeros((0, L), np.int16), self)
         return Clearance(np.vstack([p[0] for p in parts]), np.vstack([p[1] for p in parts]), self)
 
     def _clearance_chunk(self, q, layer, printed):
@@ -308,7 +308,7 @@ class Cell:
         A, B = S[:, :, 0], S[:, :, 1]
         names = self.obstacle_names
         best = np.full((n, L), np.inf)
-        what = np.zeros((n, L), dtype=int)
+        what = np.zeros((n, L), dtype=np.int16)       # an index of obstacle_names: 2 bytes, not 8
 
         def take(d, k):
             better = d < best
