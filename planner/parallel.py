@@ -24,7 +24,7 @@ import multiprocessing as mp
 import os
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+from concurrent.futures import Future, ProcessPoolExecutor, ThreadPoolExecutor
 from contextlib import contextmanager
 
 from .fanout import chunked_mapper
@@ -132,3 +132,17 @@ def thread_map(fn: Callable, items: Iterable) -> Iterator:
         finally:
             for f in pending:
                 f.cancel()
+
+
+def background(fn: Callable, *args) -> Future:
+    """``fn(*args)`` on a thread of its own when :func:`threads` allows more than one (an artefact
+    written while the next is computed), else at once (its exception raised here)."""
+    if _THREADS.get() <= 1:
+        f: Future = Future()
+        f.set_result(fn(*args))
+        return f
+    ex = ThreadPoolExecutor(max_workers=1)
+    try:
+        return ex.submit(fn, *args)
+    finally:
+        ex.shutdown(wait=False)

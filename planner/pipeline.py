@@ -24,6 +24,7 @@ from .gcode import write_gcode
 from .hollow import APEX_AREA, HollowResult, hollow_layers
 from .intake import Intake, intake_file
 from .machine_config import MachineConfig
+from .parallel import background
 from .params import PlanParams
 from .previews import render_previews
 from .segments import SegmentPlan, assemble, layer_to, plan_segments, verify_segments
@@ -195,20 +196,29 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
 
         t = stage("programs")
         programs: dict = {}
-        prog = None
+        prog = gcode = col = None
         if "gcode" in machine.programs:
             # the nozzle against the plate and the part printed so far (every segment before): a
             # plate-frame check, the same for the A/C machine as for the UR5 (which runs it itself)
             col = None if "ur5" in machine.programs else nozzle_preflight(tp, layers, intake.part, machine.nozzle,
                                                                           segments=seg_meshes)
             files["gcode"] = out / "program.gcode"
-            programs["gcode"] = write_gcode_atomic(tp, machine, params, files["gcode"])
+            # formatted on a thread of its own (-j N) while the UR5 program is built
+            gcode = background(write_gcode_atomic, tp, machine, params, files["gcode"])
+            programs["gcode"] = {}
+        if "ur5" in machine.programs:
+            try:
+                prog = build_ur5_program(tp, layers, intake.part, machine, segments=seg_meshes)
+                files["ur5_program"] = write_ur5_program(prog, out)
+            except BaseException:
+                if gcode is not None and gcode.exception() is not None:
+                    raise gcode.exception() from None        # the G-code's failure comes first, as in one thread
+                raise
+            programs["ur5"] = prog.checks
+        if gcode is not None:
+            programs["gcode"] = gcode.result()
             if col is not None:
                 programs["gcode"]["collision"] = col
-        if "ur5" in machine.programs:
-            prog = build_ur5_program(tp, layers, intake.part, machine, segments=seg_meshes)
-            files["ur5_program"] = write_ur5_program(prog, out)
-            programs["ur5"] = prog.checks
         done("programs", t, ", ".join(programs) or "none")
 
         t = stage("previews")

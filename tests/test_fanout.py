@@ -184,8 +184,9 @@ def assert_same_plan_dir(out: Path, want: Path) -> None:
 
 
 def test_cli_plan_on_local_processes_writes_identical_artefacts(column, sequential_dir, tmp_path, capsys):
-    """``hollowprint plan --jobs 2``: slab bands and loops on two local processes (planner.parallel), the
-    artefacts those of the sequential plan; a bad --jobs is a usage error, not a crash."""
+    """``hollowprint plan --jobs 2``: slab bands and loops on two local processes, the arm's clearance
+    and the G-code on threads (planner.parallel), the artefacts those of the sequential plan; a bad
+    --jobs is a usage error, not a crash."""
     from service.cli import build_parser
     args = build_parser().parse_args(["plan", str(column), "--out", str(tmp_path / "p"), "--jobs", "2", "-q"])
     assert args.func(args) == 0
@@ -329,3 +330,40 @@ def test_chunk_ranges_reject_bad_sizes():
         chunk_ranges(-1, 7)
     with pytest.raises(ValueError):
         chunked_mapper(0)
+
+
+@pytest.mark.parametrize("n_threads", [1, 2])
+def test_a_failing_gcode_is_reported_before_the_ur5_program_on_threads(column, tmp_path, monkeypatch, n_threads):
+    """With -j N the G-code is written on a thread while the UR5 program is built; when both
+    fail, the G-code's error is the one raised (as in one thread, where it comes first), and the
+    report names it."""
+    from planner import parallel, pipeline
+    from planner.errors import PlanError
+    from planner.ur5_program import PreflightFailed
+
+    class GcodeBroke(PlanError):
+        code = "gcode_test_failure"
+
+    def bad_gcode(*a, **k):
+        raise GcodeBroke("the A/C program cannot be written (test)")
+
+    def bad_ur5(*a, **k):
+        raise PreflightFailed("the UR5 program fails (test)")
+    monkeypatch.setattr(pipeline, "write_gcode_atomic", bad_gcode)
+    monkeypatch.setattr(pipeline, "build_ur5_program", bad_ur5)
+    with parallel.threads(n_threads), pytest.raises(GcodeBroke):
+        plan_file(column, tmp_path / "o", PlanParams())
+    assert json.loads((tmp_path / "o" / "report.json").read_text())["error"]["code"] == "gcode_test_failure"
+
+
+def test_background_runs_at_once_on_one_thread_and_apart_on_more():
+    import threading
+
+    from planner import parallel
+    me = threading.get_ident()
+    assert parallel.background(threading.get_ident).result() == me
+    with pytest.raises(ZeroDivisionError):
+        parallel.background(lambda: 1 / 0)                    # one thread: raised here
+    with parallel.threads(2):
+        assert parallel.background(threading.get_ident).result() != me
+        assert isinstance(parallel.background(lambda: 1 / 0).exception(), ZeroDivisionError)
