@@ -15,6 +15,7 @@ first collision found: its waypoint, layer, link and what it would hit.
 """
 from __future__ import annotations
 
+import itertools
 import re
 from dataclasses import dataclass, field
 
@@ -23,6 +24,7 @@ from scipy.spatial.transform import Rotation
 
 from . import ur5
 from .arm import Cell, Clearance, Printed, sweep
+from .parallel import thread_count, thread_map
 
 #: waypoints solved per inverse-kinematics batch
 IK_CHUNK = 20_000
@@ -177,10 +179,14 @@ def _plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.nda
         qs, steps, meas = [], [], {"wrist": [], "elbow": [], "shoulder": []}
         q_prev = q_start
         failed = None
-        for a in range(0, len(flange), IK_CHUNK):          # chunks bound the IK's temporaries
+        starts = range(0, len(flange), IK_CHUNK)          # chunks bound the IK's temporaries
+        # on threads (-j N) the chunks' IK is solved ahead, the chain through them stays in order
+        solved = (thread_map(lambda a: ur5.solve_poses(flange[a:a + IK_CHUNK], limits, q6_ref=q_start[5]), starts)
+                  if thread_count() > 1 else itertools.repeat(None))
+        for a in starts:
             pf = ur5.preflight(flange[a:a + IK_CHUNK], q_prev, limits=limits, min_wrist=cal.min_wrist,
                                min_elbow=cal.min_elbow, min_shoulder_mm=cal.min_shoulder_mm,
-                               max_joint_step=cal.max_joint_step, branches=allowed)
+                               max_joint_step=cal.max_joint_step, branches=allowed, solved=next(solved))
             if not pf.all_ok:
                 j = int(pf.first_failure)
                 i = a + j
@@ -196,6 +202,8 @@ def _plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.nda
             for k in meas:
                 meas[k].append(pf.measures[k])
             q_prev = pf.q[-1]
+        if hasattr(solved, "close"):
+            solved.close()                             # a failure stops what was solved ahead
         if failed is not None:
             if first_hit is not None:                  # the other branches fail the preflight
                 first_hit.message += f"; without {', '.join(str(d['branch']) for d in dropped)} " \

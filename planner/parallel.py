@@ -106,6 +106,11 @@ def threads(n: int) -> Iterator[None]:
         _THREADS.reset(token)
 
 
+def thread_count() -> int:
+    """The threads :func:`threads` allows here (1 outside it)."""
+    return _THREADS.get()
+
+
 def thread_map(fn: Callable, items: Iterable) -> Iterator:
     """``map(fn, items)`` in order, on the threads :func:`threads` allows (lazily: a consumer that
     stops early cancels what has not started)."""

@@ -295,6 +295,7 @@ def _ik_core(T: np.ndarray, dh: Ur5Dh, q6_ref: np.ndarray) -> dict[str, np.ndarr
     q6 = np.arctan2(-yz[:, :, None] * sgn, xz[:, :, None] * sgn)
     degenerate = np.abs(s5) < WRIST_DEGENERATE
     q6 = np.where(degenerate, q6_ref[:, None, None], q6)                 # (m, 2, 2)
+    wrist_ref_used = degenerate.any(axis=(1, 2))                          # (m,): q6_ref decided these
 
     # planar 3R problem for joints 2, 3, 4 in frame 1
     T01 = _dh_matrices(q1, dh.d1, 0.0, dh.alpha1)                        # (m, 2, 4, 4)
@@ -323,6 +324,7 @@ def _ik_core(T: np.ndarray, dh: Ur5Dh, q6_ref: np.ndarray) -> dict[str, np.ndarr
         "sols": sols, "valid": valid,
         "wrist_centre_radius": np.where(np.isfinite(r), r, np.nan),
         "arm_span": np.repeat(span.reshape(m, 4), 2, axis=1),
+        "wrist_ref_used": wrist_ref_used,
     }
 
 
@@ -738,10 +740,29 @@ def _span_nearest_feasible(span: np.ndarray, dh: Ur5Dh) -> np.ndarray:
     return np.take_along_axis(span, j[:, None], axis=1)[:, 0] * MM_PER_M
 
 
+def _solve_poses(TT: np.ndarray, dh: Ur5Dh, lo: np.ndarray, hi: np.ndarray, q6_ref: float) -> dict:
+    core = _ik_core(_scale_translation(TT, 1.0 / MM_PER_M), dh, np.full(len(TT), q6_ref))
+    core["meas"] = singularity_measures(core["sols"], dh)
+    core["in_lim"] = core["valid"] & _has_equiv(core["sols"], lo, hi)
+    core["q6_ref"] = q6_ref
+    return core
+
+
+def solve_poses(T, limits=None, dh: Ur5Dh = UR5, q6_ref: float = 0.0) -> dict:
+    """The part of :func:`preflight` that needs no start configuration: the 8 IK solutions of the
+    flange poses ``T`` (n, 4, 4) mm, their singularity measures and which fit ``limits``. The
+    wrist reference ``q6_ref`` only decides rows where the wrist is degenerate
+    (``wrist_ref_used``); preflight recomputes a block whose reference was not its start's there."""
+    TT, _ = _as_poses(T)
+    _check_structure(dh)
+    lim = _as_limits(limits)
+    return _solve_poses(TT, dh, lim[:, 0], lim[:, 1], float(wrap_to_pi(q6_ref)))
+
+
 def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
               min_elbow: float = MIN_ELBOW, min_shoulder_mm: float = MIN_SHOULDER_MM,
               max_joint_step: float = MAX_JOINT_STEP, dh: Ur5Dh = UR5,
-              arm=None, branches=None) -> Ur5Preflight:
+              arm=None, branches=None, solved: dict | None = None) -> Ur5Preflight:
     """Check that a flange path can be followed in joint space.
 
     Every waypoint is solved (8 solutions); a solution passes when it has a 2 pi-equivalent
@@ -773,6 +794,9 @@ def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
         (the full cell check of the chosen path is :func:`planner.arm_path.plan_joint_path`).
     branches : iterable of int or None
         The IK solution indices (``k = 4*s + 2*w + e``) the chain may use; default all.
+    solved : dict or None
+        :func:`solve_poses` of ``T`` with the same ``limits`` (computed ahead, e.g. on another
+        thread); used unless its wrist reference differs from ``q_start``'s q6 where it mattered.
 
     Returns
     -------
@@ -791,10 +815,11 @@ def preflight(T, q_start, limits=None, min_wrist: float = MIN_WRIST,
     lo, hi = lim[:, 0], lim[:, 1]
     n = len(TT)
 
-    core = _ik_core(_scale_translation(TT, 1.0 / MM_PER_M), dh, np.full(n, wrap_to_pi(q_start[5])))
+    ref = float(wrap_to_pi(q_start[5]))
+    if solved is None or len(solved["sols"]) != n or (solved["q6_ref"] != ref and solved["wrist_ref_used"].any()):
+        solved = _solve_poses(TT, dh, lo, hi, ref)
+    core, meas, in_lim = solved, solved["meas"], solved["in_lim"]
     sols, valid = core["sols"], core["valid"]
-    meas = singularity_measures(sols, dh)
-    in_lim = valid & _has_equiv(sols, lo, hi)
     with np.errstate(invalid="ignore"):
         sing = [meas["wrist"] >= min_wrist, meas["elbow"] >= min_elbow,
                 meas["shoulder"] >= min_shoulder_mm]

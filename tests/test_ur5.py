@@ -411,3 +411,34 @@ def test_preflight_shoulder_singularity():
     assert pre.message.startswith("waypoint 0: shoulder singularity (wrist centre")
     pre = ur5.preflight(ur5.fk(q)[None], q, min_shoulder_mm=0.5)
     assert pre.all_ok
+
+
+def _same_preflight(a, b):
+    for f in ("q", "ok", "reason", "q_nearest", "joint_step", "prev_index", "flange_distance_mm",
+              "wrist_centre_radius_mm", "arm_span_mm"):
+        np.testing.assert_array_equal(getattr(a, f), getattr(b, f), err_msg=f)
+    for k in a.measures:
+        np.testing.assert_array_equal(a.measures[k], b.measures[k], err_msg=k)
+    assert a.message == b.message and a.first_failure == b.first_failure
+
+
+def test_preflight_on_poses_solved_ahead_is_the_same():
+    """``hollowprint plan -j N`` solves the IK of later chunks on threads before the chain reaches
+    them, with a guessed wrist reference: where the wrist is degenerate that guess would decide
+    q6, so preflight solves such a chunk again with its own start; elsewhere the result is the
+    same bit for bit."""
+    clean = line_path()
+    sols, valid = ur5.ik(clean[0])
+    q0 = sols[np.flatnonzero(valid)[0]]
+    for guess in (0.0, 1.3):
+        ahead = ur5.solve_poses(clean, q6_ref=guess)
+        assert not ahead["wrist_ref_used"].any()
+        _same_preflight(ur5.preflight(clean, q0, solved=ahead), ur5.preflight(clean, q0))
+    # through the wrist singularity (q5 = 0 exactly at one pose): the guess matters there
+    q = np.tile([0.4, -1.3, 1.6, -1.9, 0.0, 0.7], (21, 1))
+    q[:, 4] = np.linspace(0.2, -0.2, 21)
+    T = ur5.fk(q)
+    ahead = ur5.solve_poses(T, q6_ref=-2.0)
+    assert ahead["wrist_ref_used"].any()
+    _same_preflight(ur5.preflight(T, q[0], solved=ahead), ur5.preflight(T, q[0]))
+    assert ur5.preflight(T, q[0], solved=ahead).q_nearest[10, 5] != -2.0
