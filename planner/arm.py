@@ -470,18 +470,15 @@ class Printed:
 
     def _beads(self):
         with self._lock:                    # the clearance's chunks may run in threads
-            return self._beads_built()
-
-    def _beads_built(self):
-        if self._tree is None:
-            seg = self.b - self.a
-            n = np.maximum(1, np.ceil(np.linalg.norm(seg, axis=1) / BEAD_SPACING_MM).astype(int))
-            rep = np.repeat(np.arange(len(seg)), n)
-            t = (np.arange(len(rep)) - np.repeat(np.cumsum(n) - n, n)) / np.repeat(n, n)
-            pts = np.vstack([self.a[rep] + t[:, None] * seg[rep], self.b])
-            self._pts_layer = np.concatenate([self.bead_layer[rep], self.bead_layer])
-            self._tree = cKDTree(pts)
-        return self._tree, self._pts_layer
+            if self._tree is None:
+                seg = self.b - self.a
+                n = np.maximum(1, np.ceil(np.linalg.norm(seg, axis=1) / BEAD_SPACING_MM).astype(int))
+                rep = np.repeat(np.arange(len(seg)), n)
+                t = (np.arange(len(rep)) - np.repeat(np.cumsum(n) - n, n)) / np.repeat(n, n)
+                pts = np.vstack([self.a[rep] + t[:, None] * seg[rep], self.b])
+                self._pts_layer = np.concatenate([self.bead_layer[rep], self.bead_layer])
+                self._tree = cKDTree(pts)
+            return self._tree, self._pts_layer
 
     def distance(self, A, B, r, layer, clearance: float) -> np.ndarray:
         """(n, L) clearance (mm) of the capsules (A, B, r) at waypoints of ``layer`` (n,) from the

@@ -26,6 +26,7 @@ from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import Future, ProcessPoolExecutor, ThreadPoolExecutor
 from contextlib import contextmanager
+from itertools import islice
 
 from .fanout import chunked_mapper
 
@@ -121,18 +122,12 @@ def thread_map(fn: Callable, items: Iterable) -> Iterator:
         return
     window = 2 * n                          # in flight at once: bounds the results held and the waste on a stop
     with ThreadPoolExecutor(max_workers=min(n, len(items))) as ex:
-        pending: deque = deque()
-        nxt = iter(items)
+        rest = iter(items)
+        pending = deque(ex.submit(fn, x) for x in islice(rest, window))
         try:
-            for x in nxt:
-                pending.append(ex.submit(fn, x))
-                if len(pending) >= window:
-                    break
             while pending:
                 r = pending.popleft().result()
-                for x in nxt:
-                    pending.append(ex.submit(fn, x))
-                    break
+                pending.extend(ex.submit(fn, x) for x in islice(rest, 1))
                 yield r
         finally:
             for f in pending:
