@@ -15,7 +15,6 @@ first collision found: its waypoint, layer, link and what it would hit.
 """
 from __future__ import annotations
 
-import itertools
 import re
 from dataclasses import dataclass, field
 
@@ -88,35 +87,62 @@ def branch_of(T_flange: np.ndarray, q: np.ndarray, dh: ur5.Ur5Dh = ur5.UR5) -> i
     return int(np.argmin(d))
 
 
-def densify(flange: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+class DensePath:
     """The flange path (n, 4, 4) with poses inserted along every segment longer than DENSE_MM or
-    turning by more than DENSE_DEG (positions linear, rotations slerped): ``(dense (m, 4, 4),
-    owner (m,), at (n,))``, where ``owner[j]`` is the waypoint whose incoming segment dense pose j
-    lies on (a waypoint owns itself) and ``at[i]`` is waypoint i's index in the dense path (its
-    pose there is the original, bit for bit)."""
-    n = len(flange)
-    ident = np.arange(n)
-    if n < 2:
-        return flange, ident, ident
-    pos = flange[:, :3, 3]
-    dist = np.linalg.norm(np.diff(pos, axis=0), axis=1)
-    rot = Rotation.from_matrix(flange[:, :3, :3])
-    rel = (rot[:-1].inv() * rot[1:]).as_rotvec()
-    turn = np.degrees(np.linalg.norm(rel, axis=1))
-    steps = np.maximum(np.ceil(dist / DENSE_MM), np.ceil(turn / DENSE_DEG)).astype(np.int64).clip(min=1)
-    if np.all(steps == 1):
-        return flange, ident, ident
-    counts = np.r_[1, steps]                         # dense poses per waypoint: its segment's, itself last
-    owner = np.repeat(ident, counts)
-    at = np.cumsum(counts) - 1
-    f = (np.arange(len(owner)) - (at - counts + 1)[owner] + 1) / counts[owner]
-    prev = np.maximum(owner - 1, 0)
-    dense = np.tile(np.eye(4), (len(owner), 1, 1))
-    dense[:, :3, 3] = pos[prev] + f[:, None] * (pos[owner] - pos[prev])
-    seg = np.r_[np.zeros((1, 3)), rel]               # the rotation into each waypoint from the one before
-    dense[:, :3, :3] = (rot[prev] * Rotation.from_rotvec(f[:, None] * seg[owner])).as_matrix()
-    dense[at] = flange
-    return dense, owner, at
+    turning by more than DENSE_DEG (positions linear, rotations slerped), built slice by slice
+    when indexed (a million-waypoint path is not held twice). ``owner[j]`` is the waypoint whose
+    incoming segment dense pose j lies on (a waypoint owns itself), ``at[i]`` is waypoint i's
+    index in the dense path; its pose there is the original, bit for bit. ``dense`` tells whether
+    any pose was inserted (else the path is ``flange`` itself)."""
+
+    def __init__(self, flange: np.ndarray) -> None:
+        self.flange = flange = np.asarray(flange, float)
+        n = len(flange)
+        ident = np.arange(n)
+        self.owner, self.at, self.dense = ident, ident, False
+        if n < 2:
+            return
+        pos = flange[:, :3, 3]
+        dist = np.linalg.norm(np.diff(pos, axis=0), axis=1)
+        rot = Rotation.from_matrix(flange[:, :3, :3])
+        rel = (rot[:-1].inv() * rot[1:]).as_rotvec()
+        turn = np.degrees(np.linalg.norm(rel, axis=1))
+        steps = np.maximum(np.ceil(dist / DENSE_MM), np.ceil(turn / DENSE_DEG)).astype(np.int64).clip(min=1)
+        if np.all(steps == 1):
+            return
+        self.dense = True
+        self._counts = counts = np.r_[1, steps]      # dense poses per waypoint: its segment's, itself last
+        self.owner = np.repeat(ident, counts)
+        self.at = np.cumsum(counts) - 1
+        self._rot = rot
+        self._seg = np.r_[np.zeros((1, 3)), rel]     # the rotation into each waypoint from the one before
+
+    def __len__(self) -> int:
+        return len(self.owner)
+
+    def __getitem__(self, key) -> np.ndarray:
+        """Dense poses ``key`` (an index or a slice): (4, 4) or (k, 4, 4)."""
+        if not self.dense:
+            return self.flange[key]
+        j = np.arange(len(self))[key]
+        one = j.ndim == 0
+        j = np.atleast_1d(j)
+        owner, counts = self.owner[j], self._counts[self.owner[j]]
+        f = (j - (self.at - self._counts + 1)[owner] + 1) / counts
+        prev = np.maximum(owner - 1, 0)
+        pos = self.flange[:, :3, 3]
+        out = np.tile(np.eye(4), (len(j), 1, 1))
+        out[:, :3, 3] = pos[prev] + f[:, None] * (pos[owner] - pos[prev])
+        out[:, :3, :3] = (self._rot[prev] * Rotation.from_rotvec(f[:, None] * self._seg[owner])).as_matrix()
+        own = self.at[owner] == j                    # the waypoints themselves: the originals
+        out[own] = self.flange[owner[own]]
+        return out[0] if one else out
+
+
+def densify(flange: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:class:`DensePath` as arrays: ``(dense (m, 4, 4), owner (m,), at (n,))``."""
+    d = DensePath(flange)
+    return d[:], d.owner, d.at
 
 
 def plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.ndarray,
@@ -133,9 +159,10 @@ def plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.ndar
     waypoint moved to. ``preflight`` is the dense path's."""
     layer = np.asarray(layer)
     name = describe or (lambda i: f"waypoint {i} (layer {int(layer[i])})")
-    dense, owner, at = densify(np.asarray(flange, float))
-    if len(dense) == len(flange):
-        return _plan_joint_path(flange, q_start, cal, cell, layer, printed, name, start_move)
+    dense = DensePath(flange)
+    owner, at = dense.owner, dense.at
+    if not dense.dense:
+        return _plan_joint_path(dense.flange, q_start, cal, cell, layer, printed, name, start_move)
 
     between = np.ones(len(dense), bool)
     between[at] = False
@@ -181,12 +208,13 @@ def _plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.nda
         failed = None
         starts = range(0, len(flange), IK_CHUNK)          # chunks bound the IK's temporaries
         # on threads (-j N) the chunks' IK is solved ahead, the chain through them stays in order
-        solved = (thread_map(lambda a: ur5.solve_poses(flange[a:a + IK_CHUNK], limits, q6_ref=q_start[5]), starts)
-                  if thread_count() > 1 else itertools.repeat(None))
-        for a in starts:
-            pf = ur5.preflight(flange[a:a + IK_CHUNK], q_prev, limits=limits, min_wrist=cal.min_wrist,
+        # (a chunk's poses are built once: a DensePath makes them on indexing)
+        ahead = (thread_map(lambda a: _solve_chunk(flange[a:a + IK_CHUNK], limits, q_start[5]), starts)
+                 if thread_count() > 1 else ((flange[a:a + IK_CHUNK], None) for a in starts))
+        for a, (T, solved) in zip(starts, ahead):
+            pf = ur5.preflight(T, q_prev, limits=limits, min_wrist=cal.min_wrist,
                                min_elbow=cal.min_elbow, min_shoulder_mm=cal.min_shoulder_mm,
-                               max_joint_step=cal.max_joint_step, branches=allowed, solved=next(solved))
+                               max_joint_step=cal.max_joint_step, branches=allowed, solved=solved)
             if not pf.all_ok:
                 j = int(pf.first_failure)
                 i = a + j
@@ -202,8 +230,7 @@ def _plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.nda
             for k in meas:
                 meas[k].append(pf.measures[k])
             q_prev = pf.q[-1]
-        if hasattr(solved, "close"):
-            solved.close()                             # a failure stops what was solved ahead
+        ahead.close()                                  # a failure stops what was solved ahead
         if failed is not None:
             if first_hit is not None:                  # the other branches fail the preflight
                 first_hit.message += f"; without {', '.join(str(d['branch']) for d in dropped)} " \
@@ -235,6 +262,10 @@ def _plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.nda
                                f"(the {d['what']})" for d in dropped[1:])
             first_hit.message += "; no IK branch keeps every link clear" + (f" ({others})" if others else "")
             return first_hit
+
+
+def _solve_chunk(T: np.ndarray, limits, q6_ref: float):
+    return T, ur5.solve_poses(T, limits, q6_ref=q6_ref)
 
 
 def _tail(pf: ur5.Ur5Preflight) -> str:

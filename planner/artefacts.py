@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+import zipfile
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -148,6 +149,20 @@ def atomic_file(path: Path):
         except OSError:
             pass
         raise
+
+
+#: zlib level of the .npz artefacts: 1 writes the waypoint arrays several times faster than
+#: NumPy's default (6) for a few per cent more bytes (bench/RESULTS.md, 2026-12-21 (session 3))
+NPZ_LEVEL = 1
+
+
+def write_npz(f, level: int = NPZ_LEVEL, **arrays: np.ndarray) -> None:
+    """``np.savez_compressed(f, **arrays)`` at zlib ``level``: the same archive layout (one
+    ``name.npy`` entry per array, read by ``np.load``), without pickles."""
+    with zipfile.ZipFile(f, mode="w", compression=zipfile.ZIP_DEFLATED, compresslevel=level, allowZip64=True) as z:
+        for name, a in arrays.items():
+            with z.open(f"{name}.npy", "w", force_zip64=True) as entry:
+                np.lib.format.write_array(entry, np.asanyarray(a), allow_pickle=False)
 
 
 def write_segment_mesh(path: Path, part) -> Path:

@@ -12,6 +12,7 @@ import resource
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -191,43 +192,35 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
                            progress=lambda f, m: say("toolpath", share + (1.0 - share) * f, m),
                            support=[support_paths(sp, j, params) for j in range(len(layers))] if sp.any else None)
         tcheck = check_toolpath(tp, layers, hol, params, support=sp.polygons if sp.any else None)
-        files["toolpath"] = write_toolpath(tp, out)
+        # the large artefacts are compressed on threads (-j N) while the next stage computes; their
+        # errors still come in the order of a sequential run (_settle)
+        tp_written = background(write_toolpath, tp, out)
         done("toolpath", t, f"{len(tp)} moves, {tp.meta['loops']} loops, filament {tp.e.sum() / 1000:.2f} m")
 
         t = stage("programs")
-        programs: dict = {}
-        prog = gcode = col = None
-        if "gcode" in machine.programs:
-            # the nozzle against the plate and the part printed so far (every segment before): a
-            # plate-frame check, the same for the A/C machine as for the UR5 (which runs it itself)
-            col = None if "ur5" in machine.programs else nozzle_preflight(tp, layers, intake.part, machine.nozzle,
-                                                                          segments=seg_meshes)
-            files["gcode"] = out / "program.gcode"
-            # formatted on a thread of its own (-j N) while the UR5 program is built
-            gcode = background(write_gcode_atomic, tp, machine, params, files["gcode"])
-            programs["gcode"] = {}
-        if "ur5" in machine.programs:
-            try:
-                prog = build_ur5_program(tp, layers, intake.part, machine, segments=seg_meshes)
-                files["ur5_program"] = write_ur5_program(prog, out)
-            except BaseException:
-                if gcode is not None and gcode.exception() is not None:
-                    raise gcode.exception() from None        # the G-code's failure comes first, as in one thread
-                raise
-            programs["ur5"] = prog.checks
-        if gcode is not None:
-            programs["gcode"] = gcode.result()
-            if col is not None:
-                programs["gcode"]["collision"] = col
+        files["toolpath"] = None                       # its place in the report's list, filled below
+        try:
+            programs, prog = _programs(tp, layers, intake, machine, params, seg_meshes, files, out)
+        finally:                                       # the write's failure comes first, as in one thread
+            _settle(files, "toolpath", tp_written)
         done("programs", t, ", ".join(programs) or "none")
 
         t = stage("previews")
-        files.update({f"preview_{k}": v for k, v in render_previews(layers_doc, out, toolpath=tp).items()})
-        viewer_stats = {"material_saved_pct": 100 * hcheck["hollow_volume"] / intake.part.volume,
-                        "print_time_s": print_time(tp), "filament_mm": float(tp.e.sum())}
-        files["viewer"] = write_viewer_data(out / VIEWER_FILE,
-                                            build_viewer_data(intake.part, layers, hol, tp, viewer_stats,
-                                                              arm=None if prog is None else viewer_arm(prog)))
+        ur5_written = None if prog is None else background(write_ur5_program, prog, out)
+        shots = None
+        try:
+            shots = background(partial(render_previews, layers_doc, out, toolpath=tp))
+            viewer_stats = {"material_saved_pct": 100 * hcheck["hollow_volume"] / intake.part.volume,
+                            "print_time_s": print_time(tp), "filament_mm": float(tp.e.sum())}
+            viewer = write_viewer_data(out / VIEWER_FILE,
+                                       build_viewer_data(intake.part, layers, hol, tp, viewer_stats,
+                                                         arm=None if prog is None else viewer_arm(prog)))
+        finally:                                       # in the order of one thread: UR5 program, previews
+            if ur5_written is not None:
+                _settle(files, "ur5_program", ur5_written)
+            if shots is not None:
+                files.update({f"preview_{k}": v for k, v in shots.result().items()})
+        files["viewer"] = viewer
         done("previews", t, "3 images, viewer data")
     except PlanError as exc:
         _write(out, "report", {"schema": SCHEMA_REPORT, "ok": False, "error": exc.to_dict(), "timings": timings,
@@ -240,6 +233,47 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
     files["report"] = _write(out, "report", report)
     say("artefacts", 1.0, f"written to {out}")
     return PlanResult(intake, sk, layers, hol, report, files)
+
+
+def _settle(files: dict, key: str, written) -> None:
+    """``files[key]`` = the artefact a :func:`~planner.parallel.background` write returned, or its
+    error raised (and no entry listed)."""
+    try:
+        files[key] = written.result()
+    except BaseException:
+        files.pop(key, None)
+        raise
+
+
+def _programs(tp, layers: list[Layer], intake: Intake, machine: MachineConfig, params: PlanParams,
+              seg_meshes, files: dict, out: Path):
+    """The programs stage: the A/C G-code (its nozzle preflight unless the UR5 runs it) and the
+    UR5 program with its preflight. Returns (the report's ``programs``, the UR5 program or None);
+    the UR5 program is written by the caller."""
+    programs: dict = {}
+    prog = gcode = col = None
+    if "gcode" in machine.programs:
+        # the nozzle against the plate and the part printed so far (every segment before): a
+        # plate-frame check, the same for the A/C machine as for the UR5 (which runs it itself)
+        col = None if "ur5" in machine.programs else nozzle_preflight(tp, layers, intake.part, machine.nozzle,
+                                                                      segments=seg_meshes)
+        files["gcode"] = out / "program.gcode"
+        # formatted on a thread of its own (-j N) while the UR5 program is built
+        gcode = background(write_gcode_atomic, tp, machine, params, files["gcode"])
+        programs["gcode"] = {}
+    if "ur5" in machine.programs:
+        try:
+            prog = build_ur5_program(tp, layers, intake.part, machine, segments=seg_meshes)
+        except BaseException:
+            if gcode is not None:
+                gcode.result()                         # the G-code's failure comes first, as in one thread
+            raise
+        programs["ur5"] = prog.checks
+    if gcode is not None:
+        programs["gcode"] = gcode.result()
+        if col is not None:
+            programs["gcode"]["collision"] = col
+    return programs, prog
 
 
 #: orientation = auto tries at most this many candidates (each a skeleton and a sequence)

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .artefacts import atomic_file
+from .artefacts import atomic_file, write_npz
 from .toolpath_model import ARRAYS, Move, Toolpath
 
 SCHEMA_TOOLPATH = "hollowprint.toolpath/1"
@@ -59,7 +59,7 @@ def write_toolpath(tp: Toolpath, out_dir: Path, force: str | None = None) -> Pat
                                 else getattr(tp, a).tolist()) for a in ARRAYS}
             f.write(json.dumps(doc, separators=(",", ":"), allow_nan=False).encode())
         else:
-            np.savez_compressed(f, header=np.array(json.dumps(header(tp))), **tp.arrays())
+            write_npz(f, header=np.array(json.dumps(header(tp))), **tp.arrays())
     for other in ("json", "npz"):
         stale = out_dir / f"toolpath.{other}"
         if other != fmt and stale.exists():

@@ -28,7 +28,7 @@ from scipy.spatial import cKDTree
 from . import ur5
 from .arm import Cell, Printed
 from .arm_path import plan_joint_path
-from .artefacts import atomic_file
+from .artefacts import atomic_file, write_npz
 from .errors import PlanError
 from .frames import plane_frame
 from .machine_config import MachineConfig, NozzleModel, Ur5Calibration
@@ -56,8 +56,7 @@ class PreflightFailed(PlanError):
 
 @dataclass
 class Ur5Program:
-    tcp: np.ndarray          # (m, 4, 4) TCP poses in the base frame, mm
-    flange: np.ndarray       # (m, 4, 4) flange poses in the base frame, mm
+    tcp: np.ndarray          # (m, 6) TCP poses [x, y, z (mm), rx, ry, rz (rad)] in the base frame
     q: np.ndarray            # (m, 6) joint values, rad
     toolpath: Toolpath
     calibration: Ur5Calibration
@@ -239,6 +238,7 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
     tcp, flange = waypoint_poses(tp, cal)
     cell = Cell.from_calibration(cal)
     printed = Printed.from_tcp(tcp, tp.kind, tp.layer, DEPOSITS) if cal.mount == "nozzle_on_robot" else None
+    tcp = ur5.matrix_to_pose(tcp)          # the program's form; the (m, 4, 4) poses are not held through the path
     path = plan_joint_path(flange, cal.q_start, cal, cell, tp.layer, printed,
                            describe=lambda i: f"waypoint {i} (layer {int(tp.layer[i])}, "
                                               f"{Move(int(tp.kind[i])).name.lower()} move)")
@@ -264,7 +264,7 @@ def build_ur5_program(tp: Toolpath, layers: list[Layer], part: Part, cfg: Machin
               "min_shoulder_mm": float(np.nanmin(meas["shoulder"])), "max_speed": float(tp.feed.max()),
               "arm": path.report(tp.layer)}
     segs = [int(L.extras.get("segment", 0)) for L in layers] if segments else None
-    return Ur5Program(tcp=tcp, flange=flange, q=path.q, toolpath=tp, calibration=cal, checks=checks,
+    return Ur5Program(tcp=tcp, q=path.q, toolpath=tp, calibration=cal, checks=checks,
                       layer_segments=segs, layer_count=len(layers))
 
 
@@ -316,7 +316,7 @@ def write_ur5_program(prog: Ur5Program, out_dir: Path) -> Path:
     L = tp.segment_lengths()
     with np.errstate(divide="ignore", invalid="ignore"):
         rate = np.where((tp.e > 0) & (L > 0), tp.e * tp.feed / np.where(L > 0, L, 1.0), 0.0)
-    cols = {"tcp": ur5.matrix_to_pose(prog.tcp), "q": prog.q, "speed": tp.feed, "e": tp.e,
+    cols = {"tcp": prog.tcp, "q": prog.q, "speed": tp.feed, "e": tp.e,
             "extrude_rate": rate, "kind": tp.kind, "layer": tp.layer}
     head = {"schema": SCHEMA_UR5, "units": {"length": "mm", "angle": "rad", "speed": "mm/s", "e": "mm of filament"},
             "frame": "robot base", "calibration": prog.calibration.model_dump(mode="json"),
@@ -335,5 +335,5 @@ def write_ur5_program(prog: Ur5Program, out_dir: Path) -> Path:
                                  for k, v in cols.items()}
             f.write(json.dumps(head, separators=(",", ":"), allow_nan=False).encode())
         else:
-            np.savez_compressed(f, header=np.array(json.dumps(head)), **cols)
+            write_npz(f, header=np.array(json.dumps(head)), **cols)
     return path

@@ -259,6 +259,23 @@ def test_densify_keeps_the_waypoints_and_bounds_the_steps():
     assert len(densify(T[:1])[0]) == 1
 
 
+def test_a_dense_path_built_slice_by_slice_is_the_whole_path_bit_for_bit():
+    """The IK reads the dense path in chunks (DensePath builds each on indexing, the whole is never
+    held): any slice, index or chunking gives exactly the poses of the whole."""
+    from scipy.spatial.transform import Rotation
+
+    from planner.arm_path import DensePath
+    T = _line_path(Ur5Calibration(), n=7)
+    T[3:, :3, :3] = T[3:, :3, :3] @ Rotation.from_euler("y", 7.0, degrees=True).as_matrix()
+    d = DensePath(T)
+    whole = d[:]
+    assert d.dense and len(whole) == len(d) > 7
+    assert np.array_equal(np.concatenate([d[a:a + 13] for a in range(0, len(d), 13)]), whole)
+    assert all(np.array_equal(d[j], whole[j]) for j in (0, 1, len(d) // 2, len(d) - 1))
+    assert np.array_equal(whole[d.at], T)
+    assert not DensePath(T[[0]]).dense and np.array_equal(DensePath(T[[0]])[:], T[[0]])
+
+
 def test_a_long_straight_move_is_not_a_joint_jump():
     """branches_70 (2026-12-18) was refused at layer 0 for a 'joint jump' between the two ends of a
     long print move: the joints did change by more than max_joint_step, but continuously along

@@ -356,6 +356,69 @@ def test_a_failing_gcode_is_reported_before_the_ur5_program_on_threads(column, t
     assert json.loads((tmp_path / "o" / "report.json").read_text())["error"]["code"] == "gcode_test_failure"
 
 
+@pytest.mark.parametrize("n_threads", [1, 2])
+def test_a_failing_toolpath_write_is_reported_before_the_programs_on_threads(column, tmp_path, monkeypatch,
+                                                                             n_threads):
+    """With -j N the toolpath artefact is compressed on a thread during the programs stage; when
+    its write and the UR5 program both fail, the write's error is raised (it comes first in one
+    thread), and no toolpath file is left behind or listed."""
+    from planner import parallel, pipeline
+    from planner.errors import PlanError
+    from planner.ur5_program import PreflightFailed
+
+    class WriteBroke(PlanError):
+        code = "toolpath_write_test_failure"
+
+    def bad_write(*a, **k):
+        raise WriteBroke("the disk is full (test)")
+
+    def bad_ur5(*a, **k):
+        raise PreflightFailed("the UR5 program fails (test)")
+    monkeypatch.setattr(pipeline, "write_toolpath", bad_write)
+    monkeypatch.setattr(pipeline, "build_ur5_program", bad_ur5)
+    with parallel.threads(n_threads), pytest.raises(WriteBroke):
+        plan_file(column, tmp_path / "o", PlanParams())
+    rep = json.loads((tmp_path / "o" / "report.json").read_text())
+    assert rep["error"]["code"] == "toolpath_write_test_failure" and "toolpath" not in rep["files"]
+
+
+@pytest.mark.parametrize("n_threads", [1, 2])
+def test_a_failing_preview_is_reported_after_the_ur5_program_is_written(column, tmp_path, monkeypatch, n_threads):
+    """The UR5 program is written, the previews rendered and the viewer data built side by side
+    (-j N); a preview's failure is raised after the UR5 program's write, which is listed."""
+    from planner import parallel, pipeline
+    from planner.errors import PlanError
+
+    class PreviewBroke(PlanError):
+        code = "preview_test_failure"
+
+    def bad_previews(*a, **k):
+        raise PreviewBroke("no image (test)")
+    monkeypatch.setattr(pipeline, "render_previews", bad_previews)
+    with parallel.threads(n_threads), pytest.raises(PreviewBroke):
+        plan_file(column, tmp_path / "o", PlanParams())
+    rep = json.loads((tmp_path / "o" / "report.json").read_text())
+    assert rep["error"]["code"] == "preview_test_failure"
+    assert "ur5_program" in rep["files"] and (tmp_path / "o" / rep["files"]["ur5_program"]).exists()
+
+
+def test_write_npz_is_np_load_readable_and_exact(tmp_path):
+    """The .npz artefacts' writer (zlib level 1): np.load reads every array back exactly, with its
+    dtype, and no entry needs pickles."""
+    from planner.artefacts import write_npz
+    rng = np.random.default_rng(3)
+    arrays = {"pos": rng.normal(size=(5000, 3)), "kind": rng.integers(0, 5, 5000).astype(np.int8),
+              "layer": np.arange(5000, dtype=np.int32), "header": np.array('{"schema": "x"}')}
+    with open(tmp_path / "a.npz", "wb") as f:
+        write_npz(f, **arrays)
+    with np.load(tmp_path / "a.npz", allow_pickle=False) as z:
+        assert sorted(z.files) == sorted(arrays)
+        for k, v in arrays.items():
+            assert z[k].dtype == v.dtype and np.array_equal(z[k], v)
+    np.savez_compressed(tmp_path / "b.npz", **arrays)
+    assert (tmp_path / "a.npz").stat().st_size < 1.2 * (tmp_path / "b.npz").stat().st_size
+
+
 def test_background_runs_at_once_on_one_thread_and_apart_on_more():
     import threading
 
