@@ -24,10 +24,16 @@
 #     IMAGE_TAG            tag of the image that `build` produces and all services run (latest)
 #     AGENT_CONFIG         the machine agent's configuration file (./agent.toml); it holds the
 #                          agent's API key, so keep it out of version control too
+#     MQTT_SITE            the {site} level of the MQTT topics hollowprint/{site}/... (default)
+#     MQTT_BIND            host address the MQTT broker is published on (127.0.0.1). Its
+#                          listener takes anonymous clients: before serving the shop floor, give
+#                          it users and an ACL (docs/mes.md), then set 0.0.0.0 on a network you trust
+#     MQTT_PORT            host port of the MQTT broker (1883)
 #
 # Every other setting is a HOLLOWPRINT_<FIELD> of service/settings.py; add it to the
 # environment of the services that need it. Webhooks call only the hosts of
-# HOLLOWPRINT_WEBHOOK_ALLOW_HOSTS (empty: none).
+# HOLLOWPRINT_WEBHOOK_ALLOW_HOSTS (empty: none). Job and machine state is published to the
+# mosquitto service (topics in docs/mes.md); remove HOLLOWPRINT_MQTT_URL to turn that off.
 #
 # Usage
 #   docker compose up -d --build                    # api, one worker, redis, postgres, minio
@@ -55,6 +61,8 @@ x-server-env: &server-env
   HOLLOWPRINT_AUTH: "true"
   HOLLOWPRINT_WEBHOOK_SECRET: "${WEBHOOK_SECRET:?set WEBHOOK_SECRET, see the top of docker-compose.yml}"
   HOLLOWPRINT_DATA_DIR: /app/hollowprint-data
+  HOLLOWPRINT_MQTT_URL: "mqtt://mosquitto:1883"
+  HOLLOWPRINT_MQTT_SITE: "${MQTT_SITE:-default}"
 
 # what the api and the workers wait for: the schema is migrated by whichever starts first
 # (under a PostgreSQL advisory lock), the bucket exists before the first upload
@@ -67,6 +75,8 @@ x-server-deps: &server-deps
     condition: service_healthy
   minio-init:
     condition: service_completed_successfully
+  mosquitto:
+    condition: service_healthy
 
 x-hardening: &hardening
   init: true                          # tini as PID 1: forwards SIGTERM, reaps the workers' children
@@ -164,6 +174,23 @@ services:
       retries: 5
       start_period: 10s
 
+  mosquitto:
+    # job and machine state for the shop floor (service/mqtt.py); no persistence: after a restart
+    # the publisher sends the retained states again
+    image: eclipse-mosquitto:2
+    command: ["mosquitto", "-c", "/mosquitto-no-auth.conf"]
+    volumes:
+      - mosquitto-data:/mosquitto/data
+    ports:
+      - "${MQTT_BIND:-127.0.0.1}:${MQTT_PORT:-1883}:1883"
+    restart: unless-stopped
+    healthcheck:
+      test: ["CMD", "mosquitto_sub", "-t", "$$SYS/broker/uptime", "-C", "1", "-W", "4", "-i", "healthcheck"]
+      interval: 10s
+      timeout: 5s
+      retries: 5
+      start_period: 5s
+
   minio-init:
     # one-shot: creates the bucket (idempotent), then exits 0
     image: minio/mc
@@ -212,3 +239,4 @@ volumes:
   redis-data:
   minio-data:
   agent-data:
+  mosquitto-data:

@@ -283,8 +283,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     w = sub.add_parser("worker", help="run a Celery worker that plans jobs",
                        description="Run a planning worker (Celery) with the settings of HOLLOWPRINT_* variables. "
-                                   "Each worker also runs the reconciler (lost jobs, lost messages, webhooks, "
-                                   "retention).")
+                                   "Each worker also runs the reconciler (lost jobs, lost messages, webhooks, MQTT "
+                                   "publishing, retention).")
     w.add_argument("--concurrency", type=int, default=1, help="worker processes (plans at once)")
     w.add_argument("--queues", default="plan,chunks", help="queues to consume (default plan,chunks)")
     w.add_argument("--pool", default="prefork", choices=["prefork", "solo", "threads"])

@@ -193,6 +193,19 @@ class FanoutChunk(Base):
     __table_args__ = (UniqueConstraint("run_token", "stage", "index", name="uq_chunks_run_stage_index"),)
 
 
+class MqttCursor(Base):
+    """The MQTT publisher's place in the job event log (one row): the last event it published, and
+    the lease of the process publishing now (one at a time, so the messages keep their order)."""
+
+    __tablename__ = "mqtt_cursor"
+
+    name: Mapped[str] = mapped_column(String(32), primary_key=True)
+    event_id: Mapped[int] = mapped_column(BigInteger, default=0)
+    owner: Mapped[str | None] = mapped_column(String(200), default=None)
+    lease_until: Mapped[datetime | None] = mapped_column(default=None)
+    updated_at: Mapped[datetime] = mapped_column(default=utcnow)
+
+
 class WebhookDelivery(Base):
     """Outbox of webhook calls: written in the same transaction as the state change."""
 

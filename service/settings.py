@@ -13,6 +13,7 @@ import ipaddress
 from functools import lru_cache
 from pathlib import Path
 from typing import Annotated
+from urllib.parse import urlsplit
 
 from pydantic import Field, field_validator, model_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
@@ -85,6 +86,21 @@ class Settings(BaseSettings):
     retention_days: float = Field(30.0, gt=0, description="artefacts of finished jobs are deleted after this")
     machine_config: Path | None = Field(None, description="default machine configuration (JSON) for plans")
 
+    # --- MQTT (issue 18; docs/mes.md) -----------------------------------------------------
+    mqtt_url: str = Field("", description="broker for job and machine state, mqtt://host:1883 or mqtts://host:8883; "
+                                          "empty = no MQTT")
+    mqtt_site: str = Field("default", pattern=r"^[A-Za-z0-9_.-]{1,64}$",
+                           description="the {site} level of the topics hollowprint/{site}/...")
+    mqtt_username: str | None = None
+    mqtt_password: str | None = None
+    mqtt_ca_file: Path | None = Field(None, description="CA bundle for mqtts:// (default: the system's)")
+    mqtt_client_id: str = Field("", description="MQTT client id of the publisher; default hollowprint-<site>-<host>-<pid>")
+    mqtt_interval: float = Field(0.5, gt=0, le=60, description="s between publishing rounds (state latency)")
+    mqtt_progress_seconds: float = Field(2.0, ge=0, description="s: at most one progress message per job this often")
+    mqtt_republish_hours: float = Field(24.0, ge=0, description="after a broker lost its retained messages, the "
+                                                                 "state of jobs changed this recently is published again")
+    mqtt_timeout: float = Field(10.0, gt=0, description="s to wait for the broker's acknowledgement of a message")
+
     # --- webhooks -------------------------------------------------------------------
     webhook_allow_hosts: Annotated[list[str], NoDecode] = Field(default_factory=list,
                                            description="host names (or IPs) webhooks may call; empty = none")
@@ -123,6 +139,8 @@ class Settings(BaseSettings):
                              f"({self.api_threads}) to machine and status requests")
         if not self.auth and not is_loopback(self.host):
             raise ValueError(f"auth may be disabled only when bound to loopback, not {self.host!r}")
+        if self.mqtt_url and urlsplit(self.mqtt_url).scheme not in ("mqtt", "mqtts"):
+            raise ValueError(f"mqtt_url must be mqtt://host[:port] or mqtts://host[:port], not {self.mqtt_url!r}")
         if self.webhook_allow_hosts and not self.webhook_secret:
             raise ValueError("webhooks are allowed (webhook_allow_hosts) but webhook_secret is empty")
         return self

@@ -7,6 +7,8 @@ Every ``reconcile_seconds`` it
   e.g. a Redis restart without persistence), backing off exponentially per job;
 * (on a thread of its own, :class:`WebhookSender`, so a slow receiver never delays a lease
   lapse or a re-queue) delivers due webhooks (the outbox);
+* (on a thread of its own, :class:`service.mqtt.MqttSender`, with ``mqtt_url`` set) publishes
+  job and machine state over MQTT from the job event log;
 * once an hour, applies the artefact retention.
 
 Several reconcilers (one per worker, one in ``serve``) may run at once: rows are locked
@@ -113,11 +115,17 @@ class Reconciler(threading.Thread):
         self.stop = threading.Event()
         self._last_retention = 0.0
         self.webhooks = WebhookSender(settings, self.stop) if settings.webhook_allow_hosts else None
+        self.mqtt = None
+        if settings.mqtt_url:
+            from service.mqtt import MqttSender
+            self.mqtt = MqttSender(settings, self.stop)
 
     def start(self) -> None:
         super().start()
         if self.webhooks is not None:
             self.webhooks.start()
+        if self.mqtt is not None:
+            self.mqtt.start()
 
     def run(self) -> None:
         while not self.stop.is_set():
