@@ -59,6 +59,10 @@ ENV PATH=/opt/venv/bin:$PATH \
     HOME=/app \
     HOLLOWPRINT_DATA_DIR=/app/hollowprint-data
 
+# two glibc malloc arenas instead of one per thread: a plan's threaded programs stage peaked
+# ~180 MB lower at the same speed (bench/RESULTS.md, 2026-12-21 (session 3))
+ENV MALLOC_ARENA_MAX=2
+
 # the machine agent's journal and downloads (a named volume in docker-compose.yml)
 RUN mkdir -p /var/lib/hollowprint && chown 10001:10001 /var/lib/hollowprint
 
