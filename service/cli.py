@@ -172,6 +172,33 @@ def cmd_worker(args) -> int:
     return 0
 
 
+def cmd_opcua(args) -> int:
+    import logging
+    import signal
+    import threading
+
+    from .db import migrate
+    from .opcua import OpcUaServer
+    settings = _settings(**({"opcua_endpoint": args.endpoint} if args.endpoint else {}))
+    if not settings.opcua_endpoint:
+        raise SystemExit("hollowprint opcua: no endpoint: give --endpoint or set HOLLOWPRINT_OPCUA_ENDPOINT "
+                         "(e.g. opc.tcp://0.0.0.0:4840)")
+    logging.basicConfig(level=getattr(logging, args.log_level.upper(), logging.INFO),
+                        format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    for noisy in ("asyncua", "asyncua.common.xmlimporter"):
+        logging.getLogger(noisy).setLevel(logging.ERROR)
+    migrate(settings.database_url)
+    server = OpcUaServer(settings).start_thread()
+    print(f"hollowprint: OPC UA server at {settings.opcua_endpoint} (security {settings.opcua_security}), "
+          f"{len(server.cells)} machines", flush=True)
+    done = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: done.set())
+    done.wait()
+    server.stop()
+    return 0
+
+
 def cmd_keys(args) -> int:
     from .auth import assign_key, create_key, list_keys, revoke_key
     from .db import migrate
@@ -290,6 +317,16 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--pool", default="prefork", choices=["prefork", "solo", "threads"])
     w.add_argument("--log-level", default="info", choices=["debug", "info", "warning", "error"])
     w.set_defaults(func=cmd_worker)
+
+    u = sub.add_parser("opcua", help="run the OPC UA server (OPC 40001-3 job orders) on its own",
+                       description="Serve the registered robot cells as OPC 40001-3 machines: Store / StoreAndStart "
+                                   "release a planned job to a cell, Pause / Resume / Abort command its print, "
+                                   "JobOrderList mirrors its jobs (docs/mes.md). Security Basic256Sha256 with the "
+                                   "API keys as users; HOLLOWPRINT_OPCUA_SECURITY=none on loopback only. "
+                                   "hollowprint serve starts the same server when HOLLOWPRINT_OPCUA_ENDPOINT is set.")
+    u.add_argument("--endpoint", help="opc.tcp://host:port[/path] (default HOLLOWPRINT_OPCUA_ENDPOINT)")
+    u.add_argument("--log-level", default="info", choices=["debug", "info", "warning", "error"])
+    u.set_defaults(func=cmd_opcua)
 
     a = sub.add_parser("agent", help="run the machine agent beside a UR5",
                        description="Claim jobs released to this machine from the service, verify them (sha256, "

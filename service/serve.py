@@ -96,6 +96,17 @@ def serve(settings: Settings, *, worker: bool = True, concurrency: int = 1, log_
     print(f"hollowprint: broker {settings.broker_url}"
           + (f" ({settings.broker_dir})" if settings.embedded_broker else "")
           + ("; embedded worker started" if worker else "; no embedded worker"), flush=True)
+    ua_server = None
+    if settings.opcua_endpoint:                    # docs/mes.md: the OPC UA server beside the API
+        from .opcua import OpcUaServer
+        try:
+            ua_server = OpcUaServer(settings).start_thread()
+        except BaseException:
+            if sup is not None:
+                sup.stop()
+            raise
+        print(f"hollowprint: OPC UA server at {settings.opcua_endpoint} (security {settings.opcua_security})",
+              flush=True)
     try:
         if api_processes > 1:        # each process builds the app from the (exported) settings
             uvicorn.run("service.app:create_app", factory=True, workers=api_processes, host=settings.host,
@@ -105,6 +116,8 @@ def serve(settings: Settings, *, worker: bool = True, concurrency: int = 1, log_
             uvicorn.run(create_app(settings), host=settings.host, port=settings.port, log_level=log_level,
                         access_log=False, timeout_graceful_shutdown=5)
     finally:
+        if ua_server is not None:
+            ua_server.stop()
         if sup is not None:
             sup.stop()
     return 0

@@ -12,7 +12,7 @@ from __future__ import annotations
 import ipaddress
 from functools import lru_cache
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 from urllib.parse import urlsplit
 
 from pydantic import Field, field_validator, model_validator
@@ -101,6 +101,14 @@ class Settings(BaseSettings):
                                                                  "state of jobs changed this recently is published again")
     mqtt_timeout: float = Field(10.0, gt=0, description="s to wait for the broker's acknowledgement of a message")
 
+    # --- OPC UA (issue 18; docs/mes.md) --------------------------------------------------
+    opcua_endpoint: str = Field("", description="OPC UA server endpoint, e.g. opc.tcp://0.0.0.0:4840; empty = none "
+                                                "(hollowprint serve starts it when set)")
+    opcua_security: Literal["basic256sha256", "none"] = Field(
+        "basic256sha256", description="Basic256Sha256 SignAndEncrypt with user name (API key id) and password (the "
+                                      "API key); none: no encryption, anonymous browsing, loopback endpoints only")
+    opcua_refresh_seconds: float = Field(1.0, gt=0, le=60, description="s between updates of the job order lists")
+
     # --- webhooks -------------------------------------------------------------------
     webhook_allow_hosts: Annotated[list[str], NoDecode] = Field(default_factory=list,
                                            description="host names (or IPs) webhooks may call; empty = none")
@@ -141,6 +149,9 @@ class Settings(BaseSettings):
             raise ValueError(f"auth may be disabled only when bound to loopback, not {self.host!r}")
         if self.mqtt_url and urlsplit(self.mqtt_url).scheme not in ("mqtt", "mqtts"):
             raise ValueError(f"mqtt_url must be mqtt://host[:port] or mqtts://host[:port], not {self.mqtt_url!r}")
+        if self.opcua_endpoint:
+            from .opcua import check_endpoint
+            check_endpoint(self)
         if self.webhook_allow_hosts and not self.webhook_secret:
             raise ValueError("webhooks are allowed (webhook_allow_hosts) but webhook_secret is empty")
         return self
