@@ -58,7 +58,7 @@ URI_OWN = "urn:hollowprint:opcua"
 #: the job states an OPC UA job order mirrors, and its ISA-95 job order state for each
 ORDER_STATE = {JobState.released.value: "AllowedToStart", JobState.printing.value: "Running",
                JobState.interrupted.value: "Interrupted", JobState.done.value: "Ended",
-               JobState.aborted.value: "Aborted"}
+               JobState.aborted.value: "Aborted", JobState.cancelled.value: "Aborted"}
 METHODS = ("Store", "StoreAndStart", "Pause", "Resume", "Abort")
 #: ReturnStatus of a method (OPC 10031-4): 0 is success; failures are reported as a Bad status
 #: code with the reason in the server's log and the job event log's detail
@@ -269,7 +269,8 @@ class OpcUaServer:
             await cell.order_list.write_value(self._orders(jobs))
             if cell.response_list is not None:
                 await _try_write(cell.response_list, self._responses([j for j in jobs if j.state in
-                                                                         (JobState.done.value, JobState.aborted.value)]))
+                                                                         (JobState.done.value, JobState.aborted.value,
+                                                                          JobState.cancelled.value)]))
             printing = next((j for j in jobs if j.state == JobState.printing.value), None)
             await cell.current_job.write_value(printing.id if printing else "")
             await cell.layers_done.write_value(self.ua.Variant(int(printing.layers_done or 0) if printing else 0,

@@ -70,11 +70,11 @@ async def _client(cell, role: str | None):
     return c
 
 
-async def _control(c: Client):
+async def _control(c: Client, machine: str = MACHINE):
     ns_jobs = await c.get_namespace_index("http://opcfoundation.org/UA/Machinery/Jobs/")
     ns_m = await c.get_namespace_index("http://opcfoundation.org/UA/Machinery/")
     ns_own = await c.get_namespace_index("urn:hollowprint:opcua")
-    machine = await c.nodes.objects.get_child([f"{ns_m}:Machines", f"{ns_own}:{MACHINE}"])
+    machine = await c.nodes.objects.get_child([f"{ns_m}:Machines", f"{ns_own}:{machine}"])
     control = await machine.get_child([f"{ns_jobs}:JobManagement", f"{ns_jobs}:JobOrderControl"])
     return machine, control
 
@@ -314,5 +314,121 @@ def test_serve_starts_the_opcua_server_beside_the_api(tmp_path):
             finally:
                 await c.disconnect()
         run(go())
+    finally:
+        api.stop()
+
+
+def test_an_mes_stores_pauses_and_aborts_jobs_printed_by_the_simulated_robot(tmp_path):
+    """The whole path: the service with its OPC UA server, a plan stored to a cell over OPC UA,
+    the machine agent on the simulated robot printing it; Pause holds the robot at a layer
+    boundary until Resume, Abort stops a second print; JobOrderList follows every step."""
+    import threading
+    import time
+
+    import httpx
+    from service_util import FAST_PARAMS, create_key, service_env, start_api, tiny_column
+
+    from machine_agent.agent import Agent
+    from machine_agent.config import AgentConfig
+    from machine_agent.driver import SimDriver
+    from machine_agent.extruder import SimExtruder
+    from planner.machine_config import Ur5Calibration
+    from service.store import open_store
+    from worker.runner import run_plan
+
+    class SlowSim(SimDriver):
+        def move_path(self, *a, **k):
+            time.sleep(0.05)
+            return super().move_path(*a, **k)
+
+    endpoint = f"opc.tcp://127.0.0.1:{free_port()}/hollowprint/"
+    env = service_env(tmp_path / "data", opcua_endpoint=endpoint, opcua_security="none", opcua_refresh_seconds="0.2")
+    api, url = start_api(env, tmp_path / "api.log")
+    settings = Settings(data_dir=tmp_path / "data")
+    try:
+        keys = {r: create_key(env, r, r) for r in ("submitter", "operator")}
+        keys["machine"] = create_key(env, "machine", "m", machine="sim-ua")
+        cell = {"settings": Settings(data_dir=tmp_path / "data", opcua_endpoint=endpoint, opcua_security="none"),
+                "keys": keys}
+        mesh = tiny_column(tmp_path / "t.stl")
+
+        def planned() -> str:
+            with httpx.Client(base_url=url, headers={"Authorization": f"Bearer {keys['submitter']}"}, timeout=30) as c:
+                jid = c.post("/v1/jobs", files={"file": (mesh.name, mesh.read_bytes())},
+                             data={"params": FAST_PARAMS}).json()["id"]
+            assert run_plan(settings, open_store(settings), jid).status == "succeeded"
+            return jid
+
+        cfg = AgentConfig.from_mapping({
+            "service": {"url": url, "machine_id": "sim-ua", "key": keys["machine"]},
+            "robot": {"driver": "sim"}, "extruder": {"driver": "sim"},
+            "agent": {"journal": str(tmp_path / "journal.db"), "work_dir": str(tmp_path / "work"),
+                      "renew_seconds": 0.5}})
+        drv = SlowSim(q0=Ur5Calibration().q_start)
+        drv.connect()
+        agent = Agent(cfg, drv, SimExtruder())
+        agent.start()                                         # registers the machine: its OPC UA object
+        try:
+            async def call(name, arg, expect_state=None, job_id=None):
+                c = await _client(cell, "operator")
+                try:
+                    for _ in range(50):
+                        try:
+                            _, control = await _control(c, "sim-ua")
+                            break
+                        except ua.UaStatusCodeError:
+                            await asyncio.sleep(0.2)
+                    await c.load_data_type_definitions()
+                    if name is not None:
+                        a = ua.ISA95JobOrderDataType(JobOrderID=arg) if name == "Store" else arg
+                        assert await control.call_method(await _method(control, name), a, NO_COMMENT) == 0
+                    if expect_state:
+                        await _wait_orders(c, control, lambda o: o.get(job_id or arg) == expect_state, 30)
+                finally:
+                    await c.disconnect()
+
+            # 1. Store, print, Pause at layer 2, Resume, done
+            jid = planned()
+            run(call("Store", jid, "AllowedToStart"))
+            box = {}
+            t = threading.Thread(target=lambda: box.setdefault("out", agent.run_once()))
+            t.start()
+            end = time.monotonic() + 60
+            while agent.journal.state(jid) is None or agent.journal.state(jid).layers_done < 2:
+                assert time.monotonic() < end and t.is_alive()
+                time.sleep(0.02)
+            run(call("Pause", jid, "Running"))
+            assert _job(settings, jid).print_command == "pause"
+            end, n_calls, still = time.monotonic() + 30, -1, 0.0
+            while still < 2.0:                                    # paused: held at a layer boundary
+                assert time.monotonic() < end and t.is_alive()
+                if len(drv.calls) != n_calls:
+                    n_calls, still = len(drv.calls), 0.0
+                time.sleep(0.1)
+                still += 0.1
+            st = agent.journal.state(jid)
+            assert st.open_layer is None and st.layers_done >= 2
+            run(call("Resume", jid))
+            t.join(120)
+            assert box["out"].status == "done"
+            run(call(None, jid, "Ended"))
+
+            # 2. Store, Abort during the print: the robot stops, the order ends Aborted
+            jid2 = planned()
+            run(call("Store", jid2, "AllowedToStart"))
+            box2 = {}
+            t2 = threading.Thread(target=lambda: box2.setdefault("out", agent.run_once()))
+            t2.start()
+            end = time.monotonic() + 60
+            while agent.journal.state(jid2) is None or agent.journal.state(jid2).layers_done < 1:
+                assert time.monotonic() < end and t2.is_alive()
+                time.sleep(0.02)
+            run(call("Abort", jid2))
+            t2.join(60)
+            assert box2["out"].status == "aborted" and box2["out"].reason == "cancelled"
+            assert drv.calls[-1]["method"] == "stop"
+            run(call(None, jid2, "Aborted"))
+        finally:
+            agent.close()
     finally:
         api.stop()
