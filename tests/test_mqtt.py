@@ -312,7 +312,8 @@ def test_a_subscriber_sees_a_plan_and_its_print_in_order(svc, tmp_path):
     late = Subscriber(1883, svc["site"])                 # a late subscriber reads the retained state
     late.wait(lambda: late.states(jid) == ["done"], 10)
     late.wait(lambda: any(t == machine for t, _, _ in late.msgs), 10)
-    assert all(r for t, _, r in late.msgs if t in (machine, f"hollowprint/{svc['site']}/jobs/{jid}/state"))
+    for topic in (machine, f"hollowprint/{svc['site']}/jobs/{jid}/state"):   # read on subscribing: retained
+        assert [r for t, _, r in late.msgs if t == topic][0] is True       # (a live change may follow)
     assert [p for t, p, _ in late.msgs if t == machine][-1]["state"] in ("idle", "printing")
     late.close()
 
