@@ -2,6 +2,7 @@
 (127.0.0.1:1883) and, where a test restarts its broker, one started here on a free port."""
 from __future__ import annotations
 
+import getpass
 import json
 import secrets
 import shutil
@@ -228,6 +229,51 @@ def test_progress_is_rate_limited_and_not_retained(tmp_path, own_broker):
     assert not any(r for t, p, r in sub.msgs if t == topic)
     conn.close()
     sub.close()
+
+
+def test_mqtts_with_a_private_ca_and_credentials(tmp_path):
+    """mqtts:// against a TLS listener that wants a user: the CA file and the credentials come
+    from the settings; a wrong password or no CA file is refused (BrokerUnavailable)."""
+    from tls_util import make_ca_and_server_cert
+    mosquitto = shutil.which("mosquitto") or "/usr/sbin/mosquitto"
+    if not Path(mosquitto).exists() or not shutil.which("mosquitto_passwd"):
+        pytest.skip("no mosquitto / mosquitto_passwd")
+    tls = make_ca_and_server_cert(tmp_path / "tls")
+    pw = tmp_path / "passwd"
+    subprocess.run(["mosquitto_passwd", "-b", "-c", str(pw), "hollowprint", "s3cret"], check=True)
+    pw.chmod(0o600)
+    port = free_port()
+    conf = tmp_path / "tls.conf"
+    # (mosquitto started by root drops to the user "mosquitto", who cannot read this test's files)
+    conf.write_text(f"user {getpass.getuser()}\nlistener {port} 127.0.0.1\ncafile {tls.ca_cert}\ncertfile {tls.server_cert}\n"
+                    f"keyfile {tls.server_key}\nallow_anonymous false\npassword_file {pw}\npersistence false\n")
+    proc = subprocess.Popen([mosquitto, "-c", str(conf)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 10
+        while not _reachable("127.0.0.1", port):
+            assert time.monotonic() < deadline and proc.poll() is None, "mosquitto (TLS) did not start"
+            time.sleep(0.05)
+        site = f"t{secrets.token_hex(4)}"
+        (tmp_path / "data").mkdir()
+        base = dict(data_dir=tmp_path / "data", mqtt_url=f"mqtts://localhost:{port}", mqtt_site=site, mqtt_timeout=5.0)
+        good = Settings(**base, mqtt_ca_file=tls.ca_cert, mqtt_username="hollowprint", mqtt_password="s3cret")
+        migrate(good.database_url)
+        jid = _job(good)
+        conn = mqtt.Connection(good, "tls-owner")
+        conn.open()
+        try:
+            out = _round(good, conn, mqtt.PublisherState(), "tls-owner")
+            assert out["republished"] >= 2                      # online + the queued job
+        finally:
+            conn.close()
+        for bad in (Settings(**base, mqtt_ca_file=tls.ca_cert, mqtt_username="hollowprint", mqtt_password="nope"),
+                    Settings(**base, mqtt_username="hollowprint", mqtt_password="s3cret")):      # no CA: untrusted
+            with pytest.raises(mqtt.BrokerUnavailable):
+                mqtt.Connection(bad, "tls-bad").open()
+        assert jid
+    finally:
+        proc.kill()
+        proc.wait(10)
 
 
 def test_mqtt_url_must_be_mqtt_or_mqtts(tmp_path):

@@ -432,3 +432,36 @@ def test_an_mes_stores_pauses_and_aborts_jobs_printed_by_the_simulated_robot(tmp
             agent.close()
     finally:
         api.stop()
+
+
+def test_the_opcua_command_serves_until_sigterm(tmp_path):
+    """``hollowprint opcua`` alone: listens, answers a client, stops cleanly on SIGTERM; without
+    an endpoint it says how to give one."""
+    import signal
+    import subprocess
+
+    from service_util import hollowprint, service_env
+    env = service_env(tmp_path / "data", opcua_security="none")
+    r = subprocess.run(hollowprint("opcua"), env=env, capture_output=True, text=True, timeout=60)
+    assert r.returncode != 0 and "HOLLOWPRINT_OPCUA_ENDPOINT" in r.stderr
+    endpoint = f"opc.tcp://127.0.0.1:{free_port()}/"
+    p = subprocess.Popen(hollowprint("opcua", "--endpoint", endpoint), env=env, stdout=subprocess.PIPE,
+                         stderr=subprocess.DEVNULL, text=True)
+    try:
+        line = p.stdout.readline()
+        assert "OPC UA server at " + endpoint in line, line
+
+        async def go():
+            c = Client(endpoint, timeout=20)
+            await c.connect()
+            try:
+                ns = await c.get_namespace_array()
+                assert "http://opcfoundation.org/UA/Machinery/Jobs/" in ns
+            finally:
+                await c.disconnect()
+        run(go())
+        p.send_signal(signal.SIGTERM)
+        assert p.wait(30) == 0
+    finally:
+        if p.poll() is None:
+            p.kill()
