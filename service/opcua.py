@@ -281,25 +281,22 @@ class OpcUaServer:
         ua = self.ua
         return ua.ISA95JobOrderDataType(JobOrderID=j.id, Description=[ua.LocalizedText(j.name)])
 
+    def _state(self, j: Job):
+        """The ISA-95 state of a job order for job ``j``."""
+        ua, name = self.ua, ORDER_STATE[j.state]
+        return ua.ISA95StateDataType(BrowsePath=ua.RelativePath(), StateText=ua.LocalizedText(name),
+                                     StateNumber=self.state_numbers.get(name, 0))
+
     def _orders(self, jobs: list[Job]):
         ua = self.ua
-        out = []
-        for j in jobs:
-            name = ORDER_STATE[j.state]
-            st = ua.ISA95StateDataType(BrowsePath=ua.RelativePath(), StateText=ua.LocalizedText(name),
-                                       StateNumber=self.state_numbers.get(name, 0))
-            out.append(ua.ISA95JobOrderAndStateDataType(JobOrder=self._order(j), State=[st]))
+        out = [ua.ISA95JobOrderAndStateDataType(JobOrder=self._order(j), State=[self._state(j)]) for j in jobs]
         return ua.Variant(out, ua.VariantType.ExtensionObject)
 
     def _responses(self, jobs: list[Job]):
         ua = self.ua
-        out = []
-        for j in jobs:
-            name = ORDER_STATE[j.state]
-            st = ua.ISA95StateDataType(BrowsePath=ua.RelativePath(), StateText=ua.LocalizedText(name),
-                                       StateNumber=self.state_numbers.get(name, 0))
-            out.append(ua.ISA95JobResponseDataType(JobResponseID=f"{j.id}:{j.version}", JobOrderID=j.id,
-                                                   Description=ua.LocalizedText(j.name), JobState=[st]))
+        out = [ua.ISA95JobResponseDataType(JobResponseID=f"{j.id}:{j.version}", JobOrderID=j.id,
+                                           Description=ua.LocalizedText(j.name), JobState=[self._state(j)])
+               for j in jobs]
         return ua.Variant(out, ua.VariantType.ExtensionObject)
 
     # ------------------------------------------------------------------ methods

@@ -387,16 +387,21 @@ def test_an_mes_stores_pauses_and_aborts_jobs_printed_by_the_simulated_robot(tmp
                 finally:
                     await c.disconnect()
 
+            def stored_and_printing(layers: int):
+                """A plan stored over OPC UA, printing on a thread until ``layers`` are done."""
+                jid = planned()
+                run(call("Store", jid, "AllowedToStart"))
+                box = {}
+                t = threading.Thread(target=lambda: box.setdefault("out", agent.run_once()))
+                t.start()
+                end = time.monotonic() + 60
+                while agent.journal.state(jid) is None or agent.journal.state(jid).layers_done < layers:
+                    assert time.monotonic() < end and t.is_alive()
+                    time.sleep(0.02)
+                return jid, t, box
+
             # 1. Store, print, Pause at layer 2, Resume, done
-            jid = planned()
-            run(call("Store", jid, "AllowedToStart"))
-            box = {}
-            t = threading.Thread(target=lambda: box.setdefault("out", agent.run_once()))
-            t.start()
-            end = time.monotonic() + 60
-            while agent.journal.state(jid) is None or agent.journal.state(jid).layers_done < 2:
-                assert time.monotonic() < end and t.is_alive()
-                time.sleep(0.02)
+            jid, t, box = stored_and_printing(2)
             run(call("Pause", jid, "Running"))
             assert _job(settings, jid).print_command == "pause"
             end, n_calls, still = time.monotonic() + 30, -1, 0.0
@@ -414,15 +419,7 @@ def test_an_mes_stores_pauses_and_aborts_jobs_printed_by_the_simulated_robot(tmp
             run(call(None, jid, "Ended"))
 
             # 2. Store, Abort during the print: the robot stops, the order ends Aborted
-            jid2 = planned()
-            run(call("Store", jid2, "AllowedToStart"))
-            box2 = {}
-            t2 = threading.Thread(target=lambda: box2.setdefault("out", agent.run_once()))
-            t2.start()
-            end = time.monotonic() + 60
-            while agent.journal.state(jid2) is None or agent.journal.state(jid2).layers_done < 1:
-                assert time.monotonic() < end and t2.is_alive()
-                time.sleep(0.02)
+            jid2, t2, box2 = stored_and_printing(1)
             run(call("Abort", jid2))
             t2.join(60)
             assert box2["out"].status == "aborted" and box2["out"].reason == "cancelled"
