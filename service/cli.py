@@ -297,7 +297,9 @@ def build_parser() -> argparse.ArgumentParser:
                         description="Run the API. With no settings it needs no server: SQLite, a local artefact "
                                     "folder and a filesystem broker under HOLLOWPRINT_DATA_DIR (./hollowprint-data), "
                                     "with an embedded worker process. HOLLOWPRINT_DATABASE_URL, _BROKER_URL and "
-                                    "_STORE_URL select PostgreSQL, Redis and S3.")
+                                    "_STORE_URL select PostgreSQL, Redis and S3; HOLLOWPRINT_OPCUA_ENDPOINT starts "
+                                    "the OPC UA server beside the API, HOLLOWPRINT_MQTT_URL makes the workers "
+                                    "publish job and machine state (docs/mes.md).")
     sv.add_argument("--host", help="bind address (default 127.0.0.1)")
     sv.add_argument("--port", type=int, help="port (default 8000)")
     sv.add_argument("--data-dir", help="root of the embedded defaults")
