@@ -255,49 +255,32 @@ def publish_round(settings, conn: Connection, state: PublisherState, owner: str)
     if state.fresh:
         counts["republished"] = _republish(settings, conn, state)
         state.fresh = False
-    # --- the event log from the cursor
+    # --- the event log from the cursor (an event's job row always exists: jobs are not deleted,
+    # and their events would go with them)
     with session_scope(url, write=False) as s:
         cursor = s.get(MqttCursor, CURSOR)
         start = int(cursor.event_id) if cursor is not None else 0
-        events = list(s.scalars(select(JobEvent).where(JobEvent.id > start).order_by(JobEvent.id).limit(BATCH)))
-        jobs = {j.id: j for j in s.scalars(select(Job).where(Job.id.in_({e.job_id for e in events})))} \
-            if events else {}
+        rows = s.execute(select(JobEvent, Job).join(Job, Job.id == JobEvent.job_id).where(JobEvent.id > start)
+                         .order_by(JobEvent.id).limit(BATCH)).all()
     msgs, ids = [], []
     expected, now = start + 1, time.monotonic()
-    for e in events:
+    for e, job in rows:
         if e.id != expected:                  # an earlier id not (yet) committed: wait for it a while
             first = state.gaps.setdefault(expected, now)
             if now - first < GAP_WAIT_S:
                 break
             state.gaps.pop(expected, None)
-        if e.job_id in jobs:
-            msgs.append(state_message(site, jobs[e.job_id], e))
-            ids.append(e.id)
-        else:                                 # the job was deleted since: nothing to say about it
-            msgs.append(None)
-            ids.append(e.id)
+        msgs.append(state_message(site, job, e))
+        ids.append(e.id)
         expected = e.id + 1
-    sent = 0
-    if msgs:
-        real = [m for m in msgs if m is not None]
-        acked = conn.publish(real)
-        # the cursor moves past every event up to the last acknowledged message (and the skipped ones)
-        n_ok, k = 0, 0
-        for m in msgs:
-            if m is not None:
-                if k >= acked:
-                    break
-                k += 1
-            n_ok += 1
-        sent = k
-        if n_ok:
-            with session_scope(url) as s:
-                s.execute(update(MqttCursor).where(MqttCursor.name == CURSOR, MqttCursor.owner == owner)
-                          .values(event_id=ids[n_ok - 1], updated_at=utcnow()))
-        if acked < len(real):
-            counts["state"] = sent
-            raise BrokerUnavailable("the broker stopped acknowledging job state messages")
-    counts["state"] = sent
+    acked = conn.publish(msgs) if msgs else 0
+    if acked:                                 # the cursor moves past what the broker acknowledged
+        with session_scope(url) as s:
+            s.execute(update(MqttCursor).where(MqttCursor.name == CURSOR, MqttCursor.owner == owner)
+                      .values(event_id=ids[acked - 1], updated_at=utcnow()))
+    counts["state"] = acked
+    if acked < len(msgs):
+        raise BrokerUnavailable("the broker stopped acknowledging job state messages")
     counts["machines"] = _machines(settings, conn, state)
     counts["progress"] = _progress(settings, conn, state)
     return counts

@@ -118,6 +118,7 @@ class OpcUaServer:
         self.ready = threading.Event()
         self.error: BaseException | None = None
         self._stop: asyncio.Event | None = None
+        self._wake: asyncio.Event | None = None
         self._loop: asyncio.AbstractEventLoop | None = None
         self._thread: threading.Thread | None = None
 
@@ -217,7 +218,7 @@ class OpcUaServer:
         for name, value in (("Manufacturer", ua.LocalizedText("hollowprint")),
                             ("Model", ua.LocalizedText("UR5 3+2-axis FDM cell")),
                             ("SerialNumber", m.id), ("ProductInstanceUri", f"urn:hollowprint:machine:{m.id}")):
-            await _set_property(ident, ns[URI_DI], ns[URI_MACHINERY], name, value)
+            await _set_property(ident, (ns[URI_DI], ns[URI_MACHINERY]), name, value)
         jm = (await instantiate(obj, self.server.get_node(ua.NodeId(1003, ns[URI_JOBS])),
                                 bname=ua.QualifiedName("JobManagement", ns[URI_JOBS]), dname=ua.LocalizedText("JobManagement"),
                                 instantiate_optional=True))[0]
@@ -260,8 +261,8 @@ class OpcUaServer:
                 await self._add_cell(m)
         per: dict[str, list[Job]] = {mid: [] for mid in self.cells}
         for j in rows:
-            mid = j.machine_id if j.state != JobState.released.value or not j.released_to else targets.get(j.released_to)
-            mid = mid or targets.get(j.released_to or "")
+            to = targets.get(j.released_to or "")          # released to one machine (not a pool)
+            mid = to if j.state == JobState.released.value and j.released_to else (j.machine_id or to)
             if mid in per:
                 per[mid].append(j)
         for m in machines:
@@ -370,8 +371,6 @@ class OpcUaServer:
             self.ready.set()
             raise
 
-    _wake: asyncio.Event | None = None
-
     def start_thread(self, timeout: float = 60.0) -> OpcUaServer:
         """Run the server on a thread with its own event loop; returns once it listens (raises its
         start-up error otherwise)."""
@@ -475,9 +474,9 @@ def _abort(s, crud, job: Job, machine_id: str, actor: str) -> None:
     crud.request_cancel(s, job, actor, operator=True)
 
 
-async def _set_property(node, *ns_and_name_value) -> None:
-    *nss, name, value = ns_and_name_value
-    for ns in nss:
+async def _set_property(node, namespaces: tuple[int, ...], name: str, value) -> None:
+    """Write the property ``name`` of ``node``, found in the first of ``namespaces`` that has it."""
+    for ns in namespaces:
         try:
             child = await node.get_child(f"{ns}:{name}")
         except Exception:
