@@ -429,12 +429,15 @@ def shell_counts(layers: list[Layer], shell: float, closed: bool) -> tuple[int, 
     return min(floor, len(layers)), min(roof, len(layers))
 
 
-def hollow_layers(part: Part, layers: list[Layer], params: PlanParams, map_fn: Callable | None = None
-                  ) -> HollowResult:
+def hollow_layers(part: Part, layers: list[Layer], params: PlanParams, map_fn: Callable | None = None,
+                  on_material: Callable[[int, BaseGeometry], None] | None = None) -> HollowResult:
     """Top-down support-free hollowing of a layer sequence (see the module docstring).
 
     ``map_fn`` (an executor's ``map``), if given, computes the layers' slab bands
-    (:func:`slab_bands`, independent per layer) on its workers first; the result is the same."""
+    (:func:`slab_bands`, independent per layer) on its workers first; the result is the same.
+    ``on_material(i, material)``, if given, is called as soon as layer i's material is final (top
+    down), with the object the result holds: the next stage may start on it meanwhile
+    (:class:`planner.parallel.LoopsStream`)."""
     mode = params.hollow_mode
     closed = not bool(part.virtual.any())
     sin_a = math.sin(math.radians(params.overhang_angle))
@@ -514,6 +517,8 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams, map_fn: C
             ok, ov = True, 0.0
         out[i] = HollowLayer(region=R, material=M, hollow=H, offset=offset, r=r, solid=solid,
                              support_overlap=ov, extras={"supported": ok})
+        if on_material is not None:
+            on_material(i, M)
         if i > 0:
             below = layers[i - 1]
             gam = gamma_r(L, M, r, below.origin, below.normal)

@@ -6,8 +6,10 @@ run by ``hollowprint plan`` (or a benchmark) had only its own process. :func:`lo
 process pool through the same exact encoding (:mod:`planner.fanout`: WKB with the precision
 grid, loops bit for bit), so the plan is byte-identical to a sequential one.
 
-The hollowing's slab bands (:func:`planner.hollow.slab_bands`) go through the same pool. The
-pool is started when work is first sent to it (a refused plan never starts it) and shut down
+The hollowing's slab bands (:func:`planner.hollow.slab_bands`) go through the same pool, and so
+do the loops of layers the hollowing has finished (:class:`LoopsStream`): the hollowing runs top
+down, one layer after the other, in this process; the loops of a range of layers it has finished
+are computed on the pool meanwhile, on the core the hollowing leaves idle. The pool is started when work is first sent to it (a refused plan never starts it) and shut down
 with the context. It is not used where processes cannot have children
 (a daemonic Celery pool process): there ``jobs`` must stay 1.
 
@@ -28,7 +30,7 @@ from concurrent.futures import Future, ProcessPoolExecutor, ThreadPoolExecutor
 from contextlib import contextmanager
 from itertools import islice
 
-from .fanout import chunked_mapper
+from .fanout import chunk_ranges, chunked_mapper, compute_chunk, decode_chunk, encode_materials
 
 #: fewer layers than this are computed here: the pool's start-up and the encoding cost more
 MIN_LAYERS = 24
@@ -60,24 +62,110 @@ class LocalPool:
         self.jobs = int(jobs)
         self._pool: ProcessPoolExecutor | None = None
 
-    def map(self, fn, *iterables):
+    def _started(self) -> ProcessPoolExecutor:
         if self._pool is None:
             method = "fork" if "fork" in mp.get_all_start_methods() else "spawn"
             self._pool = ProcessPoolExecutor(max_workers=self.jobs, mp_context=mp.get_context(method))
-        return self._pool.map(fn, *iterables)
+        return self._pool
+
+    def map(self, fn, *iterables):
+        return self._started().map(fn, *iterables)
+
+    def submit(self, fn, *args) -> Future:
+        return self._started().submit(fn, *args)
+
+    def _chunk(self, n: int) -> int:
+        return max(1, math.ceil(n / (self.jobs * CHUNKS_PER_JOB)))
 
     def loops_mapper(self, materials, w1, progress=None):
         """A ``loops_mapper`` for :func:`planner.pipeline.plan_file`."""
         n = len(materials)
         if n < MIN_LAYERS:
             return chunked_mapper(max(1, n))(materials, w1, progress)
-        chunk = max(1, math.ceil(n / (self.jobs * CHUNKS_PER_JOB)))
-        return chunked_mapper(chunk, self.map)(materials, w1, progress)
+        return chunked_mapper(self._chunk(n), self.map)(materials, w1, progress)
+
+    def loops_stream(self, n_layers: int, w1: float) -> LoopsStream | None:
+        """A :class:`LoopsStream` for a plan of ``n_layers`` layers at bead width ``w1`` (mm), or
+        None where the pool is not worth it (fewer than ``MIN_LAYERS`` layers)."""
+        if n_layers < MIN_LAYERS:
+            return None
+        return LoopsStream(self, n_layers, w1, self._chunk(n_layers), in_flight=max(1, self.jobs - 1))
 
     def close(self) -> None:
         if self._pool is not None:
             self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = None
+
+
+class LoopsStream:
+    """The toolpath's loops (:func:`planner.toolpath.layer_loops`) of layers computed on a
+    :class:`LocalPool` as soon as the hollowing has fixed their materials.
+
+    The hollowing calls :meth:`add` with each layer's final material (top down); once every layer
+    of a range (:func:`planner.fanout.chunk_ranges` of ``chunk`` layers) is in, the range goes to
+    the pool — at most ``in_flight`` ranges at once while the hollowing still runs, so that it keeps
+    its core. :meth:`loops` then returns every layer's loops, in order: a range sent ahead is used
+    only if every material given to it is the very object it was sent (else it is recomputed),
+    so the loops are those of :func:`~planner.toolpath.layer_loops` of the final materials, bit
+    for bit (the same exact encoding as :func:`~planner.fanout.chunked_mapper`)."""
+
+    def __init__(self, pool: LocalPool, n_layers: int, w1: float, chunk: int, in_flight: int = 1) -> None:
+        self.pool, self.n, self.w1 = pool, int(n_layers), float(w1)
+        self.ranges = chunk_ranges(self.n, chunk)
+        self.in_flight = max(1, int(in_flight))
+        self._materials: list = [None] * self.n
+        self._missing = [b - a for a, b in self.ranges]
+        self._range_of = [k for k, (a, b) in enumerate(self.ranges) for _ in range(a, b)]
+        self._ready: deque[int] = deque()            # ranges complete, not sent yet
+        self._sent: dict[int, tuple[list, Future]] = {}
+
+    def add(self, i: int, material) -> None:
+        """Layer ``i``'s material is final."""
+        if not 0 <= i < self.n or self._materials[i] is not None:
+            return
+        self._materials[i] = material
+        k = self._range_of[i]
+        self._missing[k] -= 1
+        if self._missing[k] == 0:
+            self._ready.append(k)
+        self._pump(self.in_flight)
+
+    def _pump(self, limit: int) -> None:
+        running = sum(1 for _, f in self._sent.values() if not f.done())
+        while self._ready and running < limit:
+            k = self._ready.popleft()
+            a, b = self.ranges[k]
+            mats = self._materials[a:b]
+            self._sent[k] = (mats, self.pool.submit(compute_chunk, encode_materials(mats), self.w1))
+            running += 1
+
+    @property
+    def sent(self) -> int:
+        """Ranges sent to the pool so far."""
+        return len(self._sent)
+
+    def loops(self, materials: list, progress=None) -> list:
+        """Every layer's :class:`~planner.toolpath.LayerLoops` of ``materials`` (the plan's final
+        ones), in order; ``progress(fraction, message)`` as the ranges come in."""
+        if len(materials) != self.n:
+            raise ValueError(f"{len(materials)} materials for a stream of {self.n} layers")
+        for k, (a, b) in enumerate(self.ranges):
+            sent = self._sent.get(k)
+            if sent is not None and not all(x is y for x, y in zip(sent[0], materials[a:b])):
+                sent[1].cancel()
+                del self._sent[k]                     # not the final materials: computed anew
+        self._materials = list(materials)
+        self._ready = deque(k for k in range(len(self.ranges)) if k not in self._sent)
+        self._pump(len(self.ranges))
+        out: list = []
+        for k, (a, b) in enumerate(self.ranges):
+            part = decode_chunk(self._sent[k][1].result())
+            if len(part) != b - a:
+                raise ValueError(f"chunk of layers {a}..{b - 1} came back with {len(part)} layers")
+            out.extend(part)
+            if progress is not None:
+                progress(b / self.n, f"layers {a + 1}-{b}/{self.n}: loops")
+        return out
 
 
 @contextmanager

@@ -88,7 +88,8 @@ def _stage_peak_mb() -> float | None:
 
 def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | None = None,
               progress: StageProgress | None = None, machine: MachineConfig | None = None,
-              loops_mapper: LoopsMapper | None = None, pool_map: Callable | None = None) -> PlanResult:
+              loops_mapper: LoopsMapper | None = None, pool_map: Callable | None = None,
+              loops_stream: Callable | None = None) -> PlanResult:
     """Plan a mesh file and write every artefact into ``out_dir``.
 
     On a planning error (bad input, infeasible sequence, failed preflight) ``report.json`` is
@@ -108,6 +109,12 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
     ``pool_map(fn, *iterables)``, if given (an executor's ``map``, e.g.
     :class:`planner.parallel.LocalPool`), runs per-layer work of the hollowing on its workers
     (:func:`planner.hollow.slab_bands`); again the artefacts are the same as without it.
+
+    ``loops_stream(n_layers, w1)``, if given (e.g. :meth:`planner.parallel.LocalPool.loops_stream`),
+    returns an object whose ``add(i, material)`` the hollowing calls with each layer's final
+    material and whose ``loops(materials, progress)`` then replaces ``loops_mapper`` (or None, to
+    use it): the loops of finished layers are computed while the hollowing goes on. The same
+    loops, so the same artefacts.
     """
     params = params or PlanParams()
     machine = machine or MachineConfig()
@@ -163,14 +170,16 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
              + (f" in {len(segplan.segments)} segments" if segplan is not None else ""))
 
         t = stage("hollow")
-        seg_meshes = None
+        seg_meshes, stream = None, None
         if segplan is not None:
             asm = assemble(segplan, intake.part, params, seg_checks)
             layers, hol, hcheck, check = asm.layers, asm.hollow, asm.hcheck, asm.check
             seq.layers = layers
             seg_meshes = [(s.mesh, np.asarray(a["layers"], np.int64)) for s, a in zip(segplan.segments, asm.docs)]
         else:
-            hol = hollow_layers(intake.part, layers, params, map_fn=pool_map)
+            stream = None if loops_stream is None else loops_stream(len(layers), params.nozzle_diameter)
+            hol = hollow_layers(intake.part, layers, params, map_fn=pool_map,
+                                on_material=None if stream is None else stream.add)
             hcheck = verify_hollow(layers, hol, params)
         done("hollow", t, f"{params.hollow_mode}: {100 * hcheck['hollow_volume'] / intake.part.volume:.1f} % hollow, "
                           f"floor {hol.floor_layers}, roof {hol.roof_layers} layers")
@@ -185,7 +194,10 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         t = stage("toolpath")
         materials = [h.material for h in hol.layers]
         loops, share = None, 0.0
-        if loops_mapper is not None:
+        if stream is not None:
+            loops = stream.loops(materials, lambda f, m: say("toolpath", LOOPS_SHARE * f, m))
+            share = LOOPS_SHARE
+        elif loops_mapper is not None:
             loops = loops_mapper(materials, params.nozzle_diameter, lambda f, m: say("toolpath", LOOPS_SHARE * f, m))
             share = LOOPS_SHARE
         tp = plan_toolpath(layers, materials, params, loops=loops,

@@ -140,6 +140,42 @@ def test_chunked_toolpath_equals_sequential_toolpath(stages, sequential_loops, c
     assert sequential.meta["gap_loops"] > 0 and len(sequential) > 0
 
 
+def test_loops_stream_sends_finished_layers_ahead_and_equals_sequential_loops(stages, sequential_loops):
+    """The hollowing hands each final material to a LoopsStream top down; ranges go to the pool
+    before the toolpath stage asks (the overlap), and the loops are layer_loops' bit for bit. A
+    material replaced after it was sent (another object) has its range computed anew."""
+    from planner.parallel import LocalPool, LoopsStream
+    materials = stages[1]
+    n = len(materials)
+    pool = LocalPool(2)
+    try:
+        assert pool.loops_stream(5, W1) is None              # too few layers for the pool
+        stream = pool.loops_stream(n, W1)
+        assert isinstance(stream, LoopsStream) and len(stream.ranges) > 2
+        for i in range(n - 1, -1, -1):
+            stream.add(i, materials[i])
+        assert stream.sent >= 1                              # sent while the "hollowing" ran
+        reports = []
+        got = stream.loops(list(materials), lambda f, m: reports.append(f))
+        assert len(got) == n and reports[-1] == 1.0 and reports == sorted(reports)
+        for i, (g, w) in enumerate(zip(got, sequential_loops)):
+            assert_same_loops(g, w, f"layer {i}")
+
+        stream = pool.loops_stream(n, W1)
+        for i in range(n - 1, -1, -1):
+            stream.add(i, materials[i])
+        changed = list(materials)
+        changed[0] = shapely.set_precision(materials[0].buffer(-W1), shapely.get_precision(materials[0]))
+        got = stream.loops(changed)
+        assert_same_loops(got[0], offset_loops(changed[0], W1), "replaced layer 0")
+        for i in range(1, n):
+            assert_same_loops(got[i], sequential_loops[i], f"layer {i}")
+        with pytest.raises(ValueError, match="materials for a stream"):
+            stream.loops(changed[1:])
+    finally:
+        pool.close()
+
+
 def test_materials_round_trip_with_their_precision_grid(stages):
     """WKB drops a geometry's precision model, and GEOS buffers in it: the records keep it."""
     materials = stages[1]
