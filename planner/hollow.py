@@ -39,6 +39,7 @@ from shapely import affinity
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 
+from . import slab
 from .frames import plane_frame
 from .params import PlanParams
 from .part import Part
@@ -317,70 +318,20 @@ def _inverse_affine(m: list[float]) -> list[float]:
     return [A[0, 0], A[0, 1], A[1, 0], A[1, 1], t[0], t[1]]
 
 
-def slab_projection(part: Part, layers: list[Layer], i: int) -> np.ndarray:
-    """The real facets inside layer i's slab (between the plane below and its own plane),
-    projected along n_i onto the layer's plane: (m, 3, 2) corners in layer i's frame, mm."""
-    L = layers[i]
-    o0, n0 = (layers[i - 1].origin, layers[i - 1].normal) if i > 0 else (np.zeros(3), np.array([0.0, 0.0, 1.0]))
-    s0 = (part.vertices - o0) @ n0
-    s1 = (part.vertices - L.origin) @ L.normal
-    f = part.faces[part.real_faces]
-    inside = (s0[f].max(axis=1) > 0) & (s1[f].min(axis=1) < 0)
-    tri = part.vertices[f[inside]]                                   # (m, 3, 3)
-    u, v = plane_frame(L.normal)
-    d = tri - L.origin
-    return np.stack([d @ u, d @ v], axis=-1)                         # orthogonal projection along n
-
-
-def slab_band(xy: np.ndarray, wall: float) -> BaseGeometry:
-    """The projected slab facets ``xy`` (m, 3, 2) united and grown by ``wall`` (mm).
-
-    A facet seen edge-on (zero projected area) is its outline; the others are their triangles,
-    whose outlines they contain (uniting those outlines as lines too cost GEOS half the time
-    for the same region)."""
-    if not len(xy):
-        return EMPTY
-    rings = np.concatenate([xy, xy[:, :1]], axis=1)
-    polys = shapely.polygons(rings)
-    flat = shapely.area(polys) <= 1e-12
-    g = shapely.union_all(np.concatenate([polys[~flat], shapely.linestrings(rings[flat])]))
-    return _polygonal(g.buffer(wall, quad_segs=QUAD_SEGS))
-
-
 def slab_surface(part: Part, layers: list[Layer], i: int, wall: float) -> BaseGeometry:
-    """The real surface inside layer i's slab (between the plane below and its own plane),
-    projected along n_i onto the layer's plane and grown by ``wall`` (2-D, layer i's frame).
+    """The real surface between layer i's plane and the plane below, projected along n_i onto
+    the layer's plane and grown by ``wall`` (2-D, layer i's frame; :mod:`planner.slab`).
 
     A hollow prism must keep this far from every facet it could reach between the two planes —
     the outer surface leaning inwards, or a slit or ceiling that lies between them."""
-    return slab_band(slab_projection(part, layers, i), wall)
-
-
-def _bands_chunk(xys: list[np.ndarray], wall: float) -> list[bytes]:
-    """Worker side of :func:`slab_bands`: the bands of a range of layers as WKB (exact
-    coordinates; the bands carry no precision grid)."""
-    return [shapely.to_wkb(slab_band(xy, wall)) for xy in xys]
-
-
-#: layers per task when the slab bands are computed over a process pool
-BAND_CHUNK = 8
+    return slab.band(slab.outline(part, layers, i), wall)
 
 
 def slab_bands(part: Part, layers: list[Layer], which: list[int], wall: float,
                map_fn: Callable | None = None) -> dict[int, BaseGeometry]:
     """:func:`slab_surface` of the layers ``which``, through ``map_fn(fn, chunks, walls)`` (an
-    executor's ``map``; the projections are sent, WKB comes back: the same geometries as here)."""
-    xys = [slab_projection(part, layers, i) for i in which]
-    if map_fn is None:
-        return {i: slab_band(xy, wall) for i, xy in zip(which, xys)}
-    chunks = [xys[a:a + BAND_CHUNK] for a in range(0, len(xys), BAND_CHUNK)]
-    out: dict[int, BaseGeometry] = {}
-    k = 0
-    for res in map_fn(_bands_chunk, chunks, [float(wall)] * len(chunks)):
-        for wkb in res:
-            out[which[k]] = shapely.from_wkb(wkb)
-            k += 1
-    return out
+    executor's ``map``; the outlines are sent, WKB comes back: the same geometries as here)."""
+    return slab.bands(part, layers, which, wall, map_fn)
 
 
 def containment(secs: list[_Section], layers: list[Layer], i: int, wall: float, part: Part | None = None,

@@ -92,6 +92,35 @@ class Part:
         return np.linalg.norm(self.vertices[self.edges[:, 0]] - self.vertices[self.edges[:, 1]], axis=1)
 
     @cached_property
+    def vertex_reach(self) -> np.ndarray:
+        """(n,) float: the longest edge at each vertex (mm): how far its faces reach from it."""
+        r = np.zeros(len(self.vertices))
+        np.maximum.at(r, self.edges[:, 0], self.edge_lengths)
+        np.maximum.at(r, self.edges[:, 1], self.edge_lengths)
+        return r
+
+    @cached_property
+    def vertex_faces(self) -> tuple[np.ndarray, np.ndarray]:
+        """CSR of the faces around each vertex: vertex v's faces are
+        ``indices[indptr[v]:indptr[v + 1]]`` (ascending)."""
+        f = self.faces.ravel()
+        order = np.argsort(f, kind="stable")
+        indptr = np.zeros(len(self.vertices) + 1, np.int64)
+        np.cumsum(np.bincount(f, minlength=len(self.vertices)), out=indptr[1:])
+        return indptr, (order // 3).astype(np.int64)
+
+    def faces_of(self, vertices: np.ndarray) -> np.ndarray:
+        """The faces (ascending, unique) with a corner among ``vertices`` (indices)."""
+        indptr, indices = self.vertex_faces
+        v = np.asarray(vertices, np.int64)
+        start, stop = indptr[v], indptr[v + 1]
+        n = stop - start
+        if not n.sum():
+            return np.zeros(0, np.int64)
+        at = np.repeat(start - np.concatenate([[0], np.cumsum(n)[:-1]]), n) + np.arange(n.sum())
+        return np.unique(indices[at])
+
+    @cached_property
     def real_faces(self) -> np.ndarray:
         return np.flatnonzero(~self.virtual)
 
