@@ -9,9 +9,10 @@ grid, loops bit for bit), so the plan is byte-identical to a sequential one.
 The hollowing's slab bands (:func:`planner.hollow.slab_bands`) go through the same pool, and so
 do the loops of layers the hollowing has finished (:class:`LoopsStream`): the hollowing runs top
 down, one layer after the other, in this process; the loops of a range of layers it has finished
-are computed on the pool meanwhile, on the core the hollowing leaves idle. The pool is started when work is first sent to it (a refused plan never starts it) and shut down
-with the context. It is not used where processes cannot have children
-(a daemonic Celery pool process): there ``jobs`` must stay 1.
+are computed on the pool meanwhile, on the core the hollowing leaves idle. The pool is started
+when work is first sent to it (a refused plan never starts it) and shut down with the context.
+It is not used where processes cannot have children (a daemonic Celery pool process): there
+``jobs`` must stay 1.
 
 Work whose inputs are large and whose inner loops are NumPy's (which releases the GIL), such as
 the arm's clearance over a million configurations, runs on :func:`thread_map` instead: chunks in
