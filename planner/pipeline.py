@@ -27,7 +27,6 @@ from .intake import Intake, intake_file
 from .machine_config import MachineConfig
 from .parallel import background
 from .params import PlanParams
-from .previews import render_previews
 from .segments import SegmentPlan, assemble, layer_to, plan_segments, verify_segments
 from .self_check import check_toolpath, verify_hollow
 from .sequence import Layer, SequenceResult, plan_sequence
@@ -245,6 +244,13 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
     files["report"] = _write(out, "report", report)
     say("artefacts", 1.0, f"written to {out}")
     return PlanResult(intake, sk, layers, hol, report, files)
+
+
+def render_previews(layers_doc: dict, out: Path, **kw) -> dict:
+    """:func:`planner.previews.render_previews`, imported on first use: matplotlib is 0.8 s of a
+    plan's start-up, which this moves onto the previews' own thread (``-j N``)."""
+    from .previews import render_previews as render
+    return render(layers_doc, out, **kw)
 
 
 def _settle(files: dict, key: str, written) -> None:

@@ -563,21 +563,31 @@ class LayerStep:
         cent = bp.centroids
         between = (((cent - p0) @ n0) >= -1e-3) & (((cent - q) @ n) <= 1e-3) & self.real_b
         idx = np.flatnonzero(between)
+        near_r = kmax + 3 * s.edge_len
+        over = None
+        if lazy and not s.over_ok and len(idx):
+            # only overhanging facets can fail the plane here: those first, and only they are
+            # measured against the section (the KD-tree query of every facet between the planes
+            # was a third of the check); the same facets as below, so the same verdict
+            over = idx[(bp.face_normals[idx] @ n) < -s.sin_eff + 0.5 * tol.cone]
+            if len(over):
+                over = over[np.isfinite(cKDTree(pts).query(cent[over], distance_upper_bound=near_r)[0])]
+            if len(over) and (not s.tolerant or not s.ledger.all_narrow(self.fid_b[over], n)):
+                self.rejected[key] = over
+                return False, None
         if len(idx):
-            d_near = cKDTree(pts).query(cent[idx], distance_upper_bound=kmax + 3 * s.edge_len)[0]
+            d_near = cKDTree(pts).query(cent[idx], distance_upper_bound=near_r)[0]
             idx = idx[np.isfinite(d_near)]
         dots = bp.face_normals[idx] @ n
         bad_f = dots < -s.sin_eff + 0.5 * tol.cone
         noise = np.zeros(0, np.int64)
-        if lazy and not s.over_ok and bad_f.any() and not s.tolerant:
-            self.rejected[key] = idx[bad_f]
-            return False, None
         if s.tolerant and bad_f.any():
             # spec §2 rule 2: overhanging facets that form, with those of the layers before, only
             # patches narrower than overhang_feature are tessellation noise
             cand = idx[bad_f]
             if lazy and not s.over_ok:
-                if not s.ledger.all_narrow(self.fid_b[cand], n):
+                # (the same facets as the early test above found all narrow: not asked again)
+                if not (over is not None and np.array_equal(cand, over)) and not s.ledger.all_narrow(self.fid_b[cand], n):
                     self.rejected[key] = cand
                     return False, None
                 narrow = np.ones(len(cand), bool)
