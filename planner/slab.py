@@ -122,18 +122,33 @@ def _cut(part: Part, faces: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.n
     return pts.reshape(-1, 2, 3), cross
 
 
-def outline(part: Part, layers, i: int) -> SlabOutline:
-    """Layer i's :class:`SlabOutline` (see the module docstring)."""
-    (o0, n0), (o1, n1) = _planes(layers, i)
-    V = part.vertices
-    s0 = (V - o0) @ n0
-    s1 = (V - o1) @ n1
+def slab_faces(part: Part, s0: np.ndarray, s1: np.ndarray) -> np.ndarray:
+    """The real faces (ascending) with a point strictly between the planes, given every vertex's
+    signed distances s0 to the plane below and s1 to the layer's plane."""
     # a face in the slab has a corner below the plane (its lowest along n_i) that is joined by an
     # edge to a corner above the plane below: within its longest edge of that plane
     near = part.faces_of(np.flatnonzero((s1 < 0) & (s0 > -part.vertex_reach)))
     near = near[~part.virtual[near]]
     f = part.faces[near]
-    S = near[(s0[f].max(axis=1) > 0) & (s1[f].min(axis=1) < 0)]
+    return near[(s0[f].max(axis=1) > 0) & (s1[f].min(axis=1) < 0)]
+
+
+def _distances(part: Part, layers, i: int):
+    (o0, n0), (o1, n1) = _planes(layers, i)
+    return (part.vertices - o0) @ n0, (part.vertices - o1) @ n1
+
+
+def outline(part: Part, layers, i: int) -> SlabOutline:
+    """Layer i's :class:`SlabOutline` (see the module docstring)."""
+    s0, s1 = _distances(part, layers, i)
+    return outline_of(part, slab_faces(part, s0, s1), s0, s1, _planes(layers, i))
+
+
+def outline_of(part: Part, S: np.ndarray, s0: np.ndarray, s1: np.ndarray, planes) -> SlabOutline:
+    """The :class:`SlabOutline` of the slab faces ``S`` (:func:`slab_faces`) between ``planes``
+    ((o0, n0) below, (o1, n1) the layer's), with every vertex's signed distances to them."""
+    (o0, n0), (o1, n1) = planes
+    V = part.vertices
     if not len(S):
         return SlabOutline(np.zeros((0, 2, 2)), np.zeros((0, 3, 2)), np.zeros((0, 3, 2)))
     u, v = plane_frame(n1)
@@ -297,19 +312,41 @@ def union(parts) -> BaseGeometry:
     return g
 
 
-def _bands_chunk(outlines: list[SlabOutline], wall: float) -> list[bytes]:
-    """Worker side of :func:`bands`: the bands of a range of layers as WKB (exact coordinates)."""
-    return [shapely.to_wkb(band(ol, wall)) for ol in outlines]
+def _bands_chunk(chunk: dict, wall: float) -> list[bytes]:
+    """Worker side of :func:`bands`: the outlines and bands of a range of layers from the faces
+    their slabs touch (a sub-mesh, vertex order kept) and the distances the caller computed, as
+    WKB (exact coordinates). Bit for bit the sequential bands: the same arrays in the same order."""
+    faces = chunk["faces"]
+    sub = Part(chunk["vertices"], faces, np.zeros(len(faces), bool))
+    return [shapely.to_wkb(band(outline_of(sub, S, s0, s1, planes), wall))
+            for planes, S, s0, s1 in chunk["layers"]]
+
+
+def _chunk_of(part: Part, items: list) -> dict:
+    """One task of :func:`bands`: the faces of the layers' slabs as a sub-mesh (faces and vertices
+    in their order in the part, so every array the worker builds is the one built here)."""
+    faces = np.unique(np.concatenate([S for _, S, _, _ in items]))
+    verts = np.unique(part.faces[faces])
+    remap = np.full(len(part.vertices), -1, np.int64)
+    remap[verts] = np.arange(len(verts))
+    fpos = np.full(len(part.faces), -1, np.int64)
+    fpos[faces] = np.arange(len(faces))
+    return {"vertices": part.vertices[verts], "faces": remap[part.faces[faces]],
+            "layers": [(planes, fpos[S], s0[verts], s1[verts]) for planes, S, s0, s1 in items]}
 
 
 def bands(part: Part, layers, which: list[int], wall: float,
           map_fn: Callable | None = None) -> dict[int, BaseGeometry]:
-    """The band of each layer in ``which``; with ``map_fn`` (an executor's ``map``) the buffers on
-    its workers (the outlines are sent, WKB comes back: the same geometries as here)."""
-    outlines = [outline(part, layers, i) for i in which]
+    """The band of each layer in ``which``; with ``map_fn`` (an executor's ``map``) the outlines and
+    buffers on its workers (each task a sub-mesh of the faces its layers' slabs touch; WKB comes
+    back: the same geometries as here). The slab faces and the distances are found here."""
     if map_fn is None:
-        return {i: band(ol, wall) for i, ol in zip(which, outlines)}
-    chunks = [outlines[a:a + BAND_CHUNK] for a in range(0, len(outlines), BAND_CHUNK)]
+        return {i: band(outline(part, layers, i), wall) for i in which}
+    items = []
+    for i in which:
+        s0, s1 = _distances(part, layers, i)
+        items.append((_planes(layers, i), slab_faces(part, s0, s1), s0, s1))
+    chunks = [_chunk_of(part, items[a:a + BAND_CHUNK]) for a in range(0, len(items), BAND_CHUNK)]
     out: dict[int, BaseGeometry] = {}
     k = 0
     for res in map_fn(_bands_chunk, chunks, [float(wall)] * len(chunks)):
