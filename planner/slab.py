@@ -102,24 +102,23 @@ def _clip(s0a, s0b, s1a, s1b) -> tuple[np.ndarray, np.ndarray]:
     return lo, hi
 
 
-def _cut(part: Part, faces: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _cut(part: Part, faces: np.ndarray, s: np.ndarray) -> np.ndarray:
     """The segments (k, 2, 3) where the plane s = 0 cuts the faces (a crossing face has exactly
-    two crossed edges under the rule s > 0 / s ≤ 0 of :mod:`planner.section`), and which of the
-    faces they cut (bool, one per face)."""
+    two crossed edges under the rule s > 0 / s ≤ 0 of :mod:`planner.section`)."""
     fv = part.faces[faces]
     a = s[fv] > 0
     cnt = a.sum(axis=1)
     cross = (cnt > 0) & (cnt < 3)
     fv, a = fv[cross], a[cross]
     if not len(fv):
-        return np.zeros((0, 2, 3)), cross
+        return np.zeros((0, 2, 3))
     crossed = a != a[:, [1, 2, 0]]                      # edge j joins corner j and j + 1
     k = np.repeat(np.arange(len(fv)), 2)
     j = np.flatnonzero(crossed.ravel()) % 3
     p, q = fv[k, j], fv[k, (j + 1) % 3]
     t = s[p] / (s[p] - s[q])
     pts = part.vertices[p] + t[:, None] * (part.vertices[q] - part.vertices[p])
-    return pts.reshape(-1, 2, 3), cross
+    return pts.reshape(-1, 2, 3)
 
 
 def slab_faces(part: Part, s0: np.ndarray, s1: np.ndarray) -> np.ndarray:
@@ -134,8 +133,10 @@ def slab_faces(part: Part, s0: np.ndarray, s1: np.ndarray) -> np.ndarray:
 
 
 def _distances(part: Part, layers, i: int):
+    """Every vertex's signed distances (mm) to the plane below and to layer i's plane."""
     (o0, n0), (o1, n1) = _planes(layers, i)
-    return (part.vertices - o0) @ n0, (part.vertices - o1) @ n1
+    V = part.vertices
+    return V @ n0 - float(o0 @ n0), V @ n1 - float(o1 @ n1)
 
 
 def outline(part: Part, layers, i: int) -> SlabOutline:
@@ -166,12 +167,11 @@ def outline_of(part: Part, S: np.ndarray, s0: np.ndarray, s1: np.ndarray, planes
     area = 0.5 * (e1[..., 0] * e2[..., 1] - e1[..., 1] * e2[..., 0])  # signed: winding seen from +n
     flat = np.abs(area) <= FLAT_AREA
 
-    # the cuts by the two planes, each clipped to the slab's side of the other plane; a cut
-    # through a face seen edge-on is marked: it may lie on the other plane's cut (a wall along n)
+    # the cuts by the two planes, each clipped to the slab's side of the other plane
     empty = np.zeros((0, 2, 2))
-    own, below, below_on = empty, empty, np.zeros(0, bool)
+    own, below = empty, empty
     for s_cut, (o, n), on_below in ((s1, (o0, n0), False), (s0, (o1, n1), True)):
-        seg, cut_faces = _cut(part, S, s_cut)
+        seg = _cut(part, S, s_cut)
         if not len(seg):
             continue
         so = (seg - o) @ n                                           # (k, 2): the other plane's s
@@ -182,7 +182,7 @@ def outline_of(part: Part, S: np.ndarray, s0: np.ndarray, s1: np.ndarray, planes
         a3, d3 = seg[ok, 0], seg[ok, 1] - seg[ok, 0]
         cut = np.stack([project(a3 + lo[ok, None] * d3), project(a3 + hi[ok, None] * d3)], axis=1)
         if on_below:
-            below, below_on = cut, flat[cut_faces][ok]
+            below = cut
         else:
             own = cut                                                # the cut by the layer's plane
 
@@ -197,26 +197,37 @@ def outline_of(part: Part, S: np.ndarray, s0: np.ndarray, s1: np.ndarray, planes
     on = np.bincount(inv[flat].ravel(), minlength=m) > 0
     sel = (count != 2) | ((pos > 0) & (neg > 0)) | on
     E = part.edges[ue[sel]]
-    edge_on = on[sel]
     a_, b_ = E[:, 0], E[:, 1]
     lo, hi = _clip(s0[a_], s0[b_], s1[a_], s1[b_])
     ok = hi > lo
     A3, B3 = V[a_[ok]], V[b_[ok]]
     lo, hi = lo[ok, None], hi[ok, None]
     clipped = np.stack([project(A3 + lo * (B3 - A3)), project(A3 + hi * (B3 - A3))], axis=1)
-    edge_on = edge_on[ok]
-    point = np.all(clipped[:, 0] == clipped[:, 1], axis=1)          # edges seen end-on
-    clipped, edge_on = clipped[~point], edge_on[~point]
+    clipped = clipped[np.any(clipped[:, 0] != clipped[:, 1], axis=1)]   # edges seen end-on: points
     rest = np.concatenate([below, clipped])
-    test = np.concatenate([below_on, edge_on])
-    if test.any() and len(own):                 # a wall seen edge-on: most of it on the section
-        t = np.flatnonzero(test)
-        drop = np.zeros(len(rest), bool)
-        drop[t] = _near(rest[t], own, NEAR)
-        rest = rest[~drop]
+    if len(rest) and len(own):
+        rest = rest[~_same(rest, own)]          # a prism along n: its cuts coincide
+        if len(rest) > NEAR_SHARE * len(own):   # a wall along n: most of it on the section
+            rest = rest[~_near(rest, own, NEAR)]
     keep = ~flat
     lift = np.stack([s0[part.faces[S[keep]]], s1[part.faces[S[keep]]]], axis=-1)
     return SlabOutline(np.concatenate([own, rest]), tri[keep], lift)
+
+
+#: the clipped edges and the lower cut are tested against the layer's own cut only when they are
+#: this many times as many segments (a wall along n: folds, edges seen edge-on); a leaning wall's
+#: lower cut lies apart from the upper one, and the test would cost more than it saves
+NEAR_SHARE = 1.5
+
+
+def _same(segs: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """(k,) bool: the segment equals one of ``ref`` bit for bit (either direction)."""
+    def rows(x):
+        a, b = x[:, 0], x[:, 1]
+        swap = (a[:, 0] > b[:, 0]) | ((a[:, 0] == b[:, 0]) & (a[:, 1] > b[:, 1]))
+        lo, hi = np.where(swap[:, None], b, a), np.where(swap[:, None], a, b)
+        return np.ascontiguousarray(np.concatenate([lo, hi], axis=1)).view([("", np.float64)] * 4).ravel()
+    return np.isin(rows(segs), rows(ref))
 
 
 #: collinear runs of a section are merged within this (mm) before :func:`_near` tests against them
@@ -224,21 +235,37 @@ COLLINEAR = 1e-9
 
 
 def _near(segs: np.ndarray, ref: np.ndarray, tol: float) -> np.ndarray:
-    """(k,) bool: the segment lies within ``tol`` of the segments ``ref``: both its ends lie within
-    ``tol − COLLINEAR`` of the one reference segment nearest its midpoint, after the reference's
-    collinear runs are merged (the distance to a segment is convex along a line, so then every
-    point of it does). A face seen edge-on lies in a vertical plane of a wall along n, on one of
-    its section's straight runs: it passes; anything else is kept (never a false yes)."""
+    """(k,) bool: the segment lies within ``tol`` of the segments ``ref`` (never a false yes).
+
+    A segment passes at once when both ends lie within ``tol − COLLINEAR`` of the one reference
+    segment nearest its midpoint, the reference's collinear runs merged (the distance to a segment
+    is convex along a line, so every point of it does: a wall seen edge-on lies on its section's
+    straight runs), else when no part of it lies outside the reference's buffer (a polygon inscribed in the exact
+    tol-neighbourhood: a near-vertical curved wall's folds and edges, along its section)."""
+    near = np.zeros(len(segs), bool)
     lines = shapely.get_parts(shapely.line_merge(shapely.multilinestrings(shapely.linestrings(ref))))
     runs = [shapely.get_coordinates(g) for g in shapely.simplify(lines, COLLINEAR, preserve_topology=False)]
     rs = np.concatenate([np.stack([c[:-1], c[1:]], axis=1) for c in runs if len(c) > 1])
-    tree = shapely.STRtree(shapely.linestrings(rs))
-    qi, ri = tree.query_nearest(shapely.points(0.5 * (segs[:, 0] + segs[:, 1])), all_matches=False)
+    qi, ri = shapely.STRtree(shapely.linestrings(rs)).query_nearest(shapely.points(0.5 * (segs[:, 0] + segs[:, 1])),
+                                                                    all_matches=False)
     j = np.empty(len(segs), np.int64)
     j[qi] = ri
-    near = rs[j]
     lim = tol - COLLINEAR
-    return (_point_segment_distance(segs[:, 0], near) <= lim) & (_point_segment_distance(segs[:, 1], near) <= lim)
+    run = (_point_segment_distance(segs[:, 0], rs[j]) <= lim) & (_point_segment_distance(segs[:, 1], rs[j]) <= lim)
+    near[run] = True
+    rest = np.flatnonzero(~run)
+    if len(rest):
+        # what of them lies outside the reference's buffer, in one overlay (a within test per
+        # segment costs GEOS a relate each): a segment that comes within 1e-9 mm of it is not near
+        zone = shapely.multilinestrings(list(lines)).buffer(tol, quad_segs=2)
+        rest_lines = shapely.linestrings(segs[rest])
+        outside = shapely.get_parts(shapely.difference(shapely.multilinestrings(rest_lines), zone))
+        far = np.zeros(len(rest), bool)
+        if len(outside):
+            hit, _ = shapely.STRtree(outside).query(rest_lines, predicate="dwithin", distance=1e-9)
+            far[hit] = True
+        near[rest] = ~far
+    return near
 
 
 def _point_segment_distance(p: np.ndarray, seg: np.ndarray) -> np.ndarray:
