@@ -22,9 +22,10 @@ same set from F's outline instead:
   outside it, and one interior point tells which (the point on the facet above or below it
   must lie between the planes). So F ⊕ wall = E ⊕ wall with the holes inside F filled.
 
-E's clipped edges near the section curves (a wall seen edge-on has thousands, collinear, which
-GEOS would have to node) are dropped when they lie within ``NEAR`` of a section segment, and
-the band is grown by that much more. GEOS's buffer is a polygon inscribed in the exact one, so
+A wall along n puts thousands of E's pieces on or next to the layer's own cut (the lower cut,
+folds, edges seen edge-on: collinear or nearly coincident lines, which GEOS would have to node):
+pieces equal to a segment of the cut are dropped, and where such pieces are many, those within
+``NEAR`` of the cut (:func:`_near`, never a false yes); the band is grown by ``NEAR`` more. GEOS's buffer is a polygon inscribed in the exact one, so
 the distance is scaled by ``COVER`` (10 %): the band contains F ⊕ wall and lies within
 F ⊕ (wall + NEAR)·COVER.
 
