@@ -44,6 +44,7 @@ from .frames import plane_frame
 from .params import PlanParams
 from .part import Part
 from .sequence import Layer
+from .unite import union_all
 
 #: the apex allowance: overlap area below this fraction of Γ_r(S) (check_plan allows 1e-3)
 APEX_AREA = 2e-4
@@ -105,7 +106,7 @@ class HollowResult:
 def layer_region(L: Layer) -> BaseGeometry:
     """R(S) as one valid shapely geometry in the layer's frame."""
     polys = [p.to_shapely() for p in L.polygons]
-    g = shapely.union_all([shapely.make_valid(p) for p in polys]) if polys else EMPTY
+    g = union_all([shapely.make_valid(p) for p in polys]) if polys else EMPTY
     return _polygonal(shapely.set_precision(_polygonal(g), GRID))
 
 
@@ -116,7 +117,7 @@ def _polygonal(g: BaseGeometry) -> BaseGeometry:
     if isinstance(g, (Polygon, MultiPolygon)):
         return g
     parts = [p for p in shapely.get_parts(g) if isinstance(p, (Polygon, MultiPolygon))]
-    return shapely.union_all(parts) if parts else EMPTY
+    return union_all(parts) if parts else EMPTY
 
 
 def _overlay(name: str, a: BaseGeometry, b: BaseGeometry) -> BaseGeometry:

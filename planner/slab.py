@@ -25,9 +25,10 @@ same set from F's outline instead:
 A wall along n puts thousands of E's pieces on or next to the layer's own cut (the lower cut,
 folds, edges seen edge-on: collinear or nearly coincident lines, which GEOS would have to node):
 pieces equal to a segment of the cut are dropped, and where such pieces are many, those within
-``NEAR`` of the cut (:func:`_near`, never a false yes); the band is grown by ``NEAR`` more. GEOS's buffer is a polygon inscribed in the exact one, so
-the distance is scaled by ``COVER`` (10 %): the band contains F ⊕ wall and lies within
-F ⊕ (wall + NEAR)·COVER.
+``NEAR`` of the cut (:func:`_near`, never a false yes); the band is grown by ``NEAR`` more.
+GEOS's buffer is a polygon inscribed in the exact one, so the distance is scaled by ``COVER``
+(10 %): the band contains F ⊕ wall and lies within F ⊕ (wall + NEAR)·COVER. Unions go through
+:func:`planner.unite.union_all` (libgeos/geos#965).
 
 Frames: 2-D coordinates are in layer i's plane frame (:func:`planner.frames.plane_frame` at its
 origin), mm. The two planes of a slab are assumed not to cross inside the part's slab (the
@@ -47,6 +48,7 @@ from shapely.geometry.base import BaseGeometry
 
 from .frames import plane_frame
 from .part import Part
+from .unite import union_all as union
 
 #: clipped outline edges this close (mm) to a section segment are left to it; the band grows by it
 NEAR = 2e-3
@@ -319,25 +321,6 @@ def band(ol: SlabOutline, wall: float) -> BaseGeometry:
     g = union([B, *fill]) if fill else B
     parts = [q for q in shapely.get_parts(g) if q.geom_type == "Polygon" and not q.is_empty]
     return EMPTY if not parts else (parts[0] if len(parts) == 1 else shapely.MultiPolygon(parts))
-
-
-#: the snapping grid (mm) of the fallback union
-UNION_GRID = 1e-9
-
-
-def union(parts) -> BaseGeometry:
-    """The union of polygons, checked: GEOS's unary union can drop a whole input polygon among
-    narrow ones (libgeos/geos#965, still in GEOS 3.13.1: four valid polygons of a sphere's slab
-    lose one). Every part's interior point must be in the result; where one is not, the union is
-    taken again on a ``UNION_GRID`` snapping grid (snap rounding: robust)."""
-    parts = np.asarray(parts, dtype=object)
-    if len(parts) == 1:
-        return parts[0]
-    g = shapely.union_all(parts)
-    pts = shapely.point_on_surface(parts[~shapely.is_empty(parts)])
-    if not shapely.covers(g, pts).all():
-        g = shapely.union_all(parts, grid_size=UNION_GRID)
-    return g
 
 
 def _bands_chunk(chunk: dict, wall: float) -> list[bytes]:

@@ -37,6 +37,7 @@ from .params import PlanParams
 from .part import Part
 from .sequence import Layer
 from .tolerance import Patch
+from .unite import union_all
 
 #: support layers right under the part's material that are printed dense (the interface)
 INTERFACE_LAYERS = 2
@@ -77,12 +78,12 @@ def polygonal(g: BaseGeometry) -> BaseGeometry:
         return Polygon()
     parts = [p for p in shapely.get_parts(shapely.make_valid(g)) if p.geom_type in ("Polygon", "MultiPolygon")]
     parts = [q for p in parts for q in shapely.get_parts(p) if q.area > MIN_AREA]
-    return shapely.union_all(parts) if parts else Polygon()
+    return union_all(parts) if parts else Polygon()
 
 
 def _region(L: Layer) -> BaseGeometry:
     polys = [p.to_shapely() for p in L.polygons]
-    return shapely.union_all(shapely.make_valid(np.array(polys, dtype=object))) if polys else Polygon()
+    return union_all(shapely.make_valid(np.array(polys, dtype=object))) if polys else Polygon()
 
 
 def _footprints(part: Part, layers: list[Layer], faces: np.ndarray, over_n: np.ndarray,
@@ -104,7 +105,7 @@ def _footprints(part: Part, layers: list[Layer], faces: np.ndarray, over_n: np.n
         polys = polys[shapely.area(polys) > 1e-12]
         if len(polys):
             # a hair of buffer closes the slivers between neighbouring triangles
-            out[int(L) - 1] = shapely.union_all(shapely.make_valid(polys)).buffer(1e-4)
+            out[int(L) - 1] = union_all(shapely.make_valid(polys)).buffer(1e-4)
     return out
 
 
@@ -203,7 +204,7 @@ def _interface(layers: list[Layer], regions: list[BaseGeometry], sup: list[BaseG
                 break
             Lh = layers[j + d]
             under.append(shapely.make_valid(affine_transform(regions[j + d], projection_affine(Lh, o, n))))
-        hit = polygonal(s.intersection(shapely.union_all(under))) if under else Polygon()
+        hit = polygonal(s.intersection(union_all(under))) if under else Polygon()
         out.append(hit)
     return out
 

@@ -26,6 +26,7 @@ from scipy.spatial import cKDTree
 
 from .frames import plane_frame
 from .part import Part
+from .unite import union_all
 
 
 def face_adjacency(part: Part) -> csr_matrix:
@@ -106,7 +107,7 @@ def patch_is_narrow(tri: np.ndarray, normals: np.ndarray, feature: float) -> boo
         for idx in near:
             win = shapely.polygons(rings[idx])
             win = win[shapely.area(win) > 0]
-            if len(win) and not shapely.union_all(shapely.make_valid(win)).buffer(-0.5 * feature).is_empty:
+            if len(win) and not union_all(shapely.make_valid(win)).buffer(-0.5 * feature).is_empty:
                 return False
     polys = shapely.polygons(rings)
     keep = shapely.area(polys) > 0
@@ -115,7 +116,7 @@ def patch_is_narrow(tri: np.ndarray, normals: np.ndarray, feature: float) -> boo
         return True
     if len(xy) > WINDOW:
         return not _disc_in_cells(polys, xy[keep], feature)
-    region = shapely.union_all(shapely.make_valid(polys))
+    region = union_all(shapely.make_valid(polys))
     return bool(region.buffer(-0.5 * feature).is_empty)
 
 
@@ -148,7 +149,7 @@ def _disc_in_cells(polys: np.ndarray, xy: np.ndarray, feature: float) -> bool:
     starts = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
     for a, b in zip(starts, np.r_[starts[1:], len(key)]):
         x0, y0 = origin + size * np.array([cx[a], cy[a]], float)
-        core = shapely.union_all(shapely.make_valid(polys[tri[a:b]])).buffer(-r)
+        core = union_all(shapely.make_valid(polys[tri[a:b]])).buffer(-r)
         if not core.is_empty and core.intersects(shapely.box(x0, y0, x0 + size, y0 + size)):
             return True
     return False

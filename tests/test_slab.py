@@ -20,6 +20,7 @@ import trimesh
 from planner import slab
 from planner.frames import plane_frame
 from planner.part import Part
+from planner.unite import union_all
 
 WALL = 0.4
 #: the oracle's buffer is inscribed in the exact one too (16 chords a quarter, the input simplified
@@ -160,7 +161,7 @@ def test_a_bumpy_wall_with_folds(seed):
 
 def test_union_keeps_every_polygon_where_geos_drops_one():
     """libgeos/geos#965 in GEOS 3.13.1: the unary union of these four valid polygons (projected
-    pieces of a sphere's slab) loses the first; slab.union does not."""
+    pieces of a sphere's slab) loses the first; planner.unite.union_all does not."""
     wkt = ["POLYGON ((4.9814961189592974 0.1236067977499791, 4.953740297398244 0.3090169943749476, "
            "4.9418595539210175 0.4804378672720033, 4.948060467438993 0.6060318732917024, 4.9814961189592974 0.1236067977499791))",
            "POLYGON ((4.9814961189592974 -0.1236067977499791, 4.953740297398244 -0.3090169943749476, "
@@ -173,7 +174,7 @@ def test_union_keeps_every_polygon_where_geos_drops_one():
     polys = [shapely.from_wkt(w) for w in wkt]
     assert all(p.is_valid for p in polys)
     total = sum(p.area for p in polys) - polys[0].intersection(polys[1]).area
-    got = slab.union(polys)
+    got = union_all(polys)
     assert all(got.buffer(1e-9).covers(p) for p in polys)
     assert got.area == pytest.approx(total, rel=1e-9)
 
