@@ -353,14 +353,21 @@ def bands(part: Part, layers, which: list[int], wall: float,
     back: the same geometries as here). The slab faces and the distances are found here."""
     if map_fn is None:
         return {i: band(outline(part, layers, i), wall) for i in which}
-    items = []
-    for i in which:
-        s0, s1 = _distances(part, layers, i)
-        items.append((_planes(layers, i), slab_faces(part, s0, s1), s0, s1))
-    chunks = [_chunk_of(part, items[a:a + BAND_CHUNK]) for a in range(0, len(items), BAND_CHUNK)]
+
+    def chunk(a: int) -> dict:
+        # a chunk at a time: its layers' distances to every vertex are cut down to its sub-mesh
+        # at once (all layers' would be 2 × 8 bytes × vertices × layers: 1.5 GB at 1M faces)
+        items = []
+        for i in which[a:a + BAND_CHUNK]:
+            s0, s1 = _distances(part, layers, i)
+            items.append((_planes(layers, i), slab_faces(part, s0, s1), s0, s1))
+        return _chunk_of(part, items)
+
+    chunks = (chunk(a) for a in range(0, len(which), BAND_CHUNK))
+    n_chunks = -(-len(which) // BAND_CHUNK)
     out: dict[int, BaseGeometry] = {}
     k = 0
-    for res in map_fn(_bands_chunk, chunks, [float(wall)] * len(chunks)):
+    for res in map_fn(_bands_chunk, chunks, [float(wall)] * n_chunks):
         for wkb in res:
             out[which[k]] = shapely.from_wkb(wkb)
             k += 1
