@@ -481,8 +481,9 @@ def _orientation_candidates(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, p
             if all(down @ (k["rotation"].T @ np.array([0.0, 0.0, -1.0])) < 1 - 1e-6 for k in kept):
                 kept.append(c)
         cands = kept
+    base = Part(vertices=v, faces=f, virtual=virtual)     # normals and areas once, in the file frame
     for c in cands:
-        c["screen"] = _screen(v, f, virtual, c["rotation"], params)
+        c["screen"] = _screen(base, c["rotation"], params)
     if len(cands) > 1:
         cands.sort(key=lambda c: c["screen"]["area_mm2"] > 0)        # stable: the planar ones first
     return cands
@@ -494,23 +495,30 @@ def _orientation_candidates(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, p
 SCREEN_EXACT_MAX_FACES = 50_000
 
 
-def _screen(v: np.ndarray, f: np.ndarray, virtual: np.ndarray, rot: np.ndarray, params: PlanParams) -> dict:
-    """What overhangs when the part, rotated by ``rot``, is printed with horizontal layers:
-    facets facing more than α down, off the plate by more than plate_contact, in patches wider
-    than overhang_feature (spec §2). Its area is what tilt or support must take care of."""
+def _screen(base: Part, rot: np.ndarray, params: PlanParams) -> dict:
+    """What overhangs when the part (``base``, file frame), rotated by ``rot``, is printed with
+    horizontal layers: facets facing more than α down, off the plate by more than plate_contact,
+    in patches wider than overhang_feature (spec §2). Its area is what tilt or support must take
+    care of.
+
+    Only the rotated normals' and corners' z are needed to find the facets (the facet's normal
+    turned by ``rot``, not recomputed from turned corners); the rotated part is built only for
+    the patch test of a few facets."""
     from .tolerance import overhang_patches
-    vr = v @ rot.T
-    vr[:, 2] -= vr[:, 2].min()
-    part = Part(vertices=vr, faces=f, virtual=virtual)
-    n = part.face_normals
-    bad = (n[:, 2] < -np.sin(np.radians(params.overhang_angle)) - 1e-6) & ~virtual
-    bad &= part.triangles[:, :, 2].max(axis=1) > params.plate_contact
+    z = base.vertices @ rot[2]
+    z -= z.min()
+    nz = base.face_normals @ rot[2]
+    bad = (nz < -np.sin(np.radians(params.overhang_angle)) - 1e-6) & ~base.virtual
+    bad &= z[base.faces].max(axis=1) > params.plate_contact
     fids = np.flatnonzero(bad)
-    z = np.tile([0.0, 0.0, 1.0], (len(fids), 1))
-    wide = [pt for pt in overhang_patches(part, fids, z, np.zeros(len(fids), np.int64), params.feature_size)
-            if not pt.narrow] if len(fids) <= SCREEN_EXACT_MAX_FACES else None
-    if wide is None:
-        return {"area_mm2": float(part.face_areas[fids].sum()), "patches": None}
+    if len(fids) > SCREEN_EXACT_MAX_FACES:
+        return {"area_mm2": round(float(base.face_areas[fids].sum()), 6), "patches": None}
+    vr = base.vertices @ rot.T
+    vr[:, 2] -= vr[:, 2].min()
+    part = Part(vertices=vr, faces=base.faces, virtual=base.virtual)
+    up = np.tile([0.0, 0.0, 1.0], (len(fids), 1))
+    wide = [pt for pt in overhang_patches(part, fids, up, np.zeros(len(fids), np.int64), params.feature_size)
+            if not pt.narrow]
     return {"area_mm2": round(float(sum(part.face_areas[pt.faces].sum() for pt in wide)), 6), "patches": len(wide)}
 
 

@@ -55,9 +55,45 @@ def signed_distance(part: Part, origin, normal) -> np.ndarray:
 
 def crossing_faces(part: Part, above: np.ndarray, faces: np.ndarray | None = None) -> np.ndarray:
     fa = above[part.faces if faces is None else part.faces[faces]]
-    cnt = fa.sum(axis=1)
-    idx = np.flatnonzero((cnt > 0) & (cnt < 3))
+    # some corner above and some not (comparisons, not an integer sum: a sixth of a plane check)
+    idx = np.flatnonzero((fa[:, 0] != fa[:, 1]) | (fa[:, 0] != fa[:, 2]))
     return idx if faces is None else faces[idx]
+
+
+class FaceSpans:
+    """The faces of a part by their extent along one normal ``n``: which faces a plane
+    ``x·n = offset`` can cross, by two binary searches over the faces sorted by their lowest
+    corner (an offset scan of parallel planes tested every face of the band on each plane).
+
+    :meth:`crossing` returns a superset of the crossing faces, ascending: the signed distances
+    the section uses, ``(v - q)·n``, and ``v·n - q·n`` differ by round-off, which ``margin``
+    covers many times over; :func:`section_segments` then decides each candidate exactly."""
+
+    def __init__(self, part: Part, normal) -> None:
+        pn = part.vertices @ np.asarray(normal, float)
+        fs = pn[part.faces]
+        self.lo, self.hi = fs.min(axis=1), fs.max(axis=1)
+        ext = self.hi - self.lo
+        # the few longest faces (slivers, caps) are tested on every plane: the window of the
+        # sorted lows is the others' longest extent
+        self.cut = float(np.quantile(ext, 0.99)) if len(ext) else 0.0
+        long = ext > self.cut
+        self.long = np.flatnonzero(long)
+        short = np.flatnonzero(~long)
+        self.order = short[np.argsort(self.lo[short], kind="stable")]
+        self.lo_sorted = self.lo[self.order]
+        self.scale = 1.0 + (float(np.abs(pn).max()) if len(pn) else 0.0)
+
+    def crossing(self, offset: float) -> np.ndarray:
+        m = 1e-9 * (self.scale + abs(offset))
+        a = np.searchsorted(self.lo_sorted, offset - self.cut - m, "left")
+        b = np.searchsorted(self.lo_sorted, offset + m, "right")
+        c = self.order[a:b]
+        c = c[self.hi[c] >= offset - m]
+        if len(self.long):
+            L = self.long
+            c = np.concatenate([c, L[(self.lo[L] <= offset + m) & (self.hi[L] >= offset - m)]])
+        return np.sort(c)
 
 
 def section_segments(part: Part, origin, normal, s: np.ndarray | None = None,
@@ -80,14 +116,27 @@ def section_segments(part: Part, origin, normal, s: np.ndarray | None = None,
     k = np.arange(len(cf))
     e_start = fe[k, np.argmax(down, axis=1)]
     e_end = fe[k, np.argmax(up, axis=1)]
-    eids, inv = np.unique(np.concatenate([e_start, e_end]), return_inverse=True)
-    inv = inv.ravel()
+    eids, inv = _unique_ids(np.concatenate([e_start, e_end]), len(part.edges))
     ev = part.edges[eids]
     s0, s1 = s[ev[:, 0]], s[ev[:, 1]]
     t = s0 / (s0 - s1)
     p0, p1 = part.vertices[ev[:, 0]], part.vertices[ev[:, 1]]
     pts = p0 + t[:, None] * (p1 - p0)
     return Segments(eids, pts, inv[: len(cf)], inv[len(cf):], cf)
+
+
+def _unique_ids(ids: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """``np.unique(ids, return_inverse=True)`` for ids in [0, n): by marking, not sorting, when
+    n is not much larger than the ids (a plane check's section: a third of its time was the sort)."""
+    if n > 64 * len(ids):
+        u, inv = np.unique(ids, return_inverse=True)
+        return u, inv.ravel()
+    mark = np.zeros(n, bool)
+    mark[ids] = True
+    u = np.flatnonzero(mark)
+    pos = np.empty(n, np.int64)
+    pos[u] = np.arange(len(u))
+    return u, pos[ids]
 
 
 def section_area_moments(seg: Segments, origin, normal) -> tuple[float, np.ndarray]:

@@ -46,7 +46,7 @@ from .grid import FaceGrid
 from .neighbourhood import neighbourhood, plate_faces
 from .params import PlanParams
 from .part import Part
-from .section import PolygonWithHoles, section_area_moments, section_polygons, section_segments
+from .section import FaceSpans, PolygonWithHoles, section_area_moments, section_polygons, section_segments
 from .skeleton import Skeleton
 from .tolerance import OverhangLedger, grow
 from .volume import volume_below
@@ -400,6 +400,8 @@ class LayerStep:
         self.h = h = (bp.vertices - p0) @ n0                     # heights above P0 along n0
         self.fid_b = bp.meta["fid"]
         self.real_b = ~bp.virtual & ~plate_faces(part, p.plate_contact)[self.fid_b]
+        self._above_p0: np.ndarray | None = None
+        self._along: dict[bytes, tuple] = {}
         # the section S0 (the plate section is taken just above z = 0)
         lift = tol.plate if i == 0 else 0.0
         self.seg0 = seg0 = section_segments(bp, p0 + lift * n0, n0, s=h - lift)
@@ -532,7 +534,9 @@ class LayerStep:
                 return False, None
         s_fac = 1.0 / float(n @ n0)
         sP = (bp.vertices - q) @ n
-        segP = section_segments(bp, q, n, s=sP)
+        # (a lazy check is an offset scan's: its planes share a normal, and the faces they can
+        # cross are found by the normal's spans; the same section)
+        segP = section_segments(bp, q, n, s=sP, faces=self.along(n)[0].crossing(float(q @ n)) if lazy else None)
         if len(segP) == 0:
             return False, None
         pts = segP.edge_points
@@ -561,20 +565,21 @@ class LayerStep:
             return False, None
         # facets deposited by this layer: between the planes and near its section
         cent = bp.centroids
-        between = (((cent - p0) @ n0) >= -1e-3) & (((cent - q) @ n) <= 1e-3) & self.real_b
-        idx = np.flatnonzero(between)
         near_r = kmax + 3 * s.edge_len
         over = None
-        if lazy and not s.over_ok and len(idx):
-            # only overhanging facets can fail the plane here: those first, and only they are
-            # measured against the section (the KD-tree query of every facet between the planes
-            # was a third of the check); the same facets as below, so the same verdict
-            over = idx[(bp.face_normals[idx] @ n) < -s.sin_eff + 0.5 * tol.cone]
+        if lazy and not s.over_ok:
+            # only overhanging facets can fail the plane here: those first (the real facets not
+            # below P0 that overhang under n, kept per normal), and only they are measured
+            # against the section (the KD-tree query of every facet between the planes was a
+            # third of the check); the same facets as below, so the same verdict
+            o_n = self.along(n)[1]
+            over = o_n[((cent[o_n] - q) @ n) <= 1e-3]
             if len(over):
                 over = over[np.isfinite(cKDTree(pts).query(cent[over], distance_upper_bound=near_r)[0])]
             if len(over) and (not s.tolerant or not s.ledger.all_narrow(self.fid_b[over], n)):
                 self.rejected[key] = over
                 return False, None
+        idx = self.above_p0()[((cent[self.above_p0()] - q) @ n) <= 1e-3]
         if len(idx):
             d_near = cKDTree(pts).query(cent[idx], distance_upper_bound=near_r)[0]
             idx = idx[np.isfinite(d_near)]
@@ -600,6 +605,23 @@ class LayerStep:
         return ok, dict(segP=segP, sP=sP, k=k, dots=dots, pts=pts, bad_hi=bad_hi, bad_lo=bad_lo,
                         bad_f=idx[bad_f], noise=noise, above0=above0, s_fac=s_fac, bad_reach=bad_reach,
                         bad_top=bad_top)
+
+    def above_p0(self) -> np.ndarray:
+        """The band's real facets not below P0 (their centroids): the same for every plane of the step."""
+        if self._above_p0 is None:
+            self._above_p0 = np.flatnonzero((((self.bp.centroids - self.s.p0) @ self.s.n0) >= -1e-3) & self.real_b)
+        return self._above_p0
+
+    def along(self, n: np.ndarray) -> tuple[FaceSpans, np.ndarray]:
+        """For the planes of normal ``n`` (an offset scan's): the band's faces by their extent along
+        n, and the facets of :meth:`above_p0` that overhang under n."""
+        key = n.tobytes()
+        got = self._along.get(key)
+        if got is None:
+            a = self.above_p0()
+            over = a[(self.bp.face_normals[a] @ n) < -self.s.sin_eff + 0.5 * tol.cone]
+            got = self._along[key] = (FaceSpans(self.bp, n), over)
+        return got
 
     def exact_lazy(self, q, n):
         return self.exact(q, n, lazy=True)

@@ -16,6 +16,7 @@ an empty result means no disc of that diameter fits.
 """
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass
 
 import numpy as np
@@ -178,12 +179,28 @@ def overhang_patches(part: Part, faces: np.ndarray, normals: np.ndarray, layers:
     return [Patch(faces=g.faces[sel], layers=layers[sel], narrow=g.narrow(k)) for k, sel in enumerate(g.members)]
 
 
+#: at most this many patch verdicts are kept by a ledger (then forgotten at once)
+PATCH_VERDICTS = 20_000
+
+
+def _digest(*arrays: np.ndarray) -> bytes:
+    """A 160-bit digest of the arrays' bytes: the key of a cached verdict (a patch of 10⁵ facets
+    would otherwise be a 3 MB key)."""
+    h = hashlib.blake2b(digest_size=20)
+    for a in arrays:
+        h.update(np.ascontiguousarray(a).tobytes())
+        h.update(b"|")
+    return h.digest()
+
+
 class _PatchGroups:
     """The patches of a facet set (each's faces ascending: its lowest-numbered face first), with
     the screen's verdicts (:func:`_screen`); :meth:`narrow` decides one patch."""
 
-    def __init__(self, part: Part, faces: np.ndarray, normals: np.ndarray, feature: float) -> None:
+    def __init__(self, part: Part, faces: np.ndarray, normals: np.ndarray, feature: float,
+                 known: dict | None = None) -> None:
         faces = np.asarray(faces, np.int64)
+        self.known = known                # verdicts of patches met before, by (faces, normals)
         self.order = np.argsort(faces)
         self.faces, self.normals = faces[self.order], np.asarray(normals)[self.order]
         self.feature = feature
@@ -205,7 +222,18 @@ class _PatchGroups:
         if self.verdict[k] >= 0:
             return bool(self.verdict[k])
         a, b = self.spans[k]
-        return patch_is_narrow(self.tri[a:b], self.normals[self.members[k]], self.feature)
+        normals = self.normals[self.members[k]]
+        if self.known is None:
+            return patch_is_narrow(self.tri[a:b], normals, self.feature)
+        # a patch is its faces and their normals: the same patch, the same verdict (the offset
+        # scan meets one wide patch in the facet sets of many neighbouring planes)
+        key = _digest(self.faces[self.members[k]], normals)
+        got = self.known.get(key)
+        if got is None:
+            if len(self.known) >= PATCH_VERDICTS:
+                self.known.clear()
+            got = self.known[key] = patch_is_narrow(self.tri[a:b], normals, self.feature)
+        return got
 
 
 def _screen(tri: np.ndarray, normals: np.ndarray, starts: np.ndarray, feature: float) -> np.ndarray:
@@ -251,12 +279,16 @@ class OverhangLedger:
         self.layer = np.full(len(part.faces), -1, np.int64)
         self.has = np.zeros(len(part.faces), bool)
         self.count = 0
+        # all_narrow's verdicts by (normal, faces), for the ledger as it is: the offset scan and
+        # its tolerant retry ask about the same facet sets under the same normal many times
+        self._verdicts: dict[bytes, bool] = {}
+        self._patches: dict[bytes, bool] = {}     # and each patch's (it does not depend on the ledger)
 
     def _groups(self, fids: np.ndarray, n: np.ndarray) -> _PatchGroups:
         # the ledger's faces reachable from the new ones through overhanging faces
         allf = np.flatnonzero(grow(self.part, fids, self.has))
         normals = np.where(np.isin(allf, fids)[:, None], n[None, :], self.normal[allf])
-        return _PatchGroups(self.part, allf, normals, self.feature)
+        return _PatchGroups(self.part, allf, normals, self.feature, known=self._patches)
 
     def narrow(self, fids: np.ndarray, n: np.ndarray) -> np.ndarray:
         """(k,) bool for the global faces ``fids`` deposited under ``n``: True where the patch
@@ -280,6 +312,13 @@ class OverhangLedger:
             return True
         if self.feature <= 0:
             return False
+        key = _digest(np.asarray(n, float), fids)
+        seen = self._verdicts.get(key)
+        if seen is None:
+            seen = self._verdicts[key] = self._all_narrow(fids, n)
+        return seen
+
+    def _all_narrow(self, fids: np.ndarray, n: np.ndarray) -> bool:
         g = self._groups(fids, n)
         if (g.verdict == 0).any():
             return False
@@ -296,6 +335,7 @@ class OverhangLedger:
             self.normal[fids] = n
             self.layer[fids] = layer
             self.count = int(self.has.sum())
+            self._verdicts.clear()
 
     def truncate(self, n_layers: int) -> None:
         """Forget the faces of layers ``>= n_layers`` (the sequence stepped back)."""
@@ -303,3 +343,5 @@ class OverhangLedger:
         self.has[drop] = False
         self.layer[drop] = -1
         self.count = int(self.has.sum())
+        if drop.any():
+            self._verdicts.clear()

@@ -10,7 +10,7 @@ import trimesh
 
 from planner.cone import SupportCone
 from planner.intake import intake_bytes
-from planner.section import section_area_moments, section_polygons, section_segments
+from planner.section import FaceSpans, section_area_moments, section_polygons, section_segments
 from planner.volume import volume_below
 
 
@@ -54,6 +54,37 @@ def test_section_through_vertices_is_well_formed():
     assert len(polys) <= 1
     polys, loops = section_polygons(part, [0, 0, 2.0], [0, 0, 1])
     assert len(polys) == 1 and polys[0].area() == pytest.approx(100.0)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_face_spans_give_the_same_section_as_every_face(seed):
+    """An offset scan's planes share a normal: the faces FaceSpans offers for a plane must hold every
+    face the plane crosses, so the section is the very same, also for planes exactly through
+    vertices and for a mesh with a few long slivers (tested on every plane)."""
+    rng = np.random.default_rng(seed)
+    mesh = trimesh.creation.icosphere(subdivisions=4, radius=10.0)
+    mesh.vertices += rng.normal(scale=0.05, size=mesh.vertices.shape)
+    part = _part(mesh)
+    if seed == 2:                                    # a fan of slivers: faces much longer than the rest
+        tube = _tube()
+        from planner.part import Part
+        part = Part(tube.vertices.astype(float), tube.faces.astype(np.int64), np.zeros(len(tube.faces), bool))
+    n = rng.normal(size=3)
+    n[2] = abs(n[2]) + 1.0
+    n /= np.linalg.norm(n)
+    spans = FaceSpans(part, n)
+    h = part.vertices @ n
+    offsets = np.concatenate([np.linspace(h.min() - 1, h.max() + 1, 60), rng.choice(h, 40)])
+    for off in offsets:
+        q = off * n
+        s = (part.vertices - q) @ n
+        full = section_segments(part, q, n, s=s)
+        fast = section_segments(part, q, n, s=s, faces=spans.crossing(float(q @ n)))
+        for a, b in zip((full.edge_ids, full.edge_points, full.start, full.end, full.faces),
+                        (fast.edge_ids, fast.edge_points, fast.start, fast.end, fast.faces)):
+            assert np.array_equal(a, b)
+        # and it is a narrow window, not every face
+        assert len(spans.crossing(float(q @ n))) <= max(4 * len(full.faces), 0.2 * len(part.faces))
 
 
 @pytest.mark.parametrize("seed", range(5))
