@@ -50,6 +50,11 @@ THIN = 0.25
 SPUR_FRACTION = 0.1
 #: the material is simplified to this fraction of a bead before its offsets
 MATERIAL_SIMPLIFY = 0.005
+#: the loops are simplified to this fraction of a bead: an offset of a finely tessellated section
+#: keeps every near-collinear vertex and adds one at each (the s-column's 579k moves, 56 % of
+#: them within 2 µm of the line through their neighbours), and every later stage (extrusion,
+#: G-code, the arm's IK and clearance, the viewer) costs per move
+LOOP_SIMPLIFY = 0.01
 #: medial paths are simplified to this fraction of a bead
 PATH_SIMPLIFY = 0.02
 #: medial paths shorter than this many beads are dropped (a blob gets one stroke instead)
@@ -98,7 +103,7 @@ def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
         if not thick:
             break
         for p in thick:
-            rings = _rings(p)
+            rings = _rings(p.simplify(LOOP_SIMPLIFY * w1, preserve_topology=True))
             loops.extend(rings)
             widths.extend([w1] * len(rings))
         levels.append(thick[0] if len(thick) == 1 else MultiPolygon(thick))

@@ -476,7 +476,10 @@ def test_gcode_reproduces_the_toolpath(plan_dir, key):
     de = np.abs(g.e - tp.e)
     assert de.max() <= 1e-5 + _toolpath_rounding(out), f"move {int(np.argmax(de))}: E off by {de.max():.2e}"
     assert np.all(g.has("E") == (tp.kind == PRINT))
-    assert abs(g.e.sum() - tp.e.sum()) <= 1e-4
+    # the G-code's E words come from the rounded running total (within 0.5e-5 of it); a JSON
+    # toolpath rounds each E to 6 decimals, independently: their sum drifts like a random walk
+    # (5 sigma of n uniform errors of ±rnd)
+    assert abs(g.e.sum() - tp.e.sum()) <= 1e-4 + 5 * _toolpath_rounding(out) * math.sqrt(len(tp) / 3)
 
 
 # --- 6. UR5 program --------------------------------------------------------------------------------
