@@ -279,3 +279,33 @@ def test_auto_orientation_of_a_fine_round_part_does_not_walk_trimeshs_topple_gra
     it = intake_bytes(_stl(m), "sphere.stl", PlanParams())
     assert it.report["faces"] == 81920
     assert len(it.candidates) >= 2
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_orientation_screen_equals_the_screen_of_the_rotated_part(seed):
+    """The screen turns the file-frame normals instead of rebuilding the part per candidate: it
+    must find what a rotated copy of the part, its own normals and corners, shows (recomputed
+    here from the rotated corners, independently of the planner's Part)."""
+    from scipy.spatial.transform import Rotation
+
+    from planner.intake import _screen
+    from planner.part import Part
+    rng = np.random.default_rng(seed)
+    mesh = trimesh.creation.icosphere(subdivisions=3, radius=10.0)
+    mesh.vertices *= [3.0, 1.0, 0.5]                 # an ellipsoid: the underside's area depends on the direction
+    mesh.vertices += rng.normal(scale=0.002, size=mesh.vertices.shape)
+    v, f = np.asarray(mesh.vertices, float), np.asarray(mesh.faces, np.int64)
+    p = PlanParams()
+    rot = Rotation.random(random_state=seed).as_matrix()
+    got = _screen(Part(vertices=v, faces=f, virtual=np.zeros(len(f), bool)), rot, p)
+    vr = v @ rot.T
+    vr[:, 2] -= vr[:, 2].min()
+    tri = vr[f]
+    cr = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    nz = cr[:, 2] / np.linalg.norm(cr, axis=1)
+    bad = (nz < -np.sin(np.radians(p.overhang_angle)) - 1e-6) & (tri[:, :, 2].max(axis=1) > p.plate_contact)
+    area = 0.5 * np.linalg.norm(cr, axis=1)
+    assert bad.any()
+    # the ellipsoid's underside off the plate is one wide patch: all of it counts (rounded to 1e-6 mm²)
+    assert got["patches"] == 1
+    assert abs(got["area_mm2"] - area[bad].sum()) <= 1e-6
