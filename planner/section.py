@@ -66,8 +66,9 @@ class FaceSpans:
     corner (an offset scan of parallel planes tested every face of the band on each plane).
 
     :meth:`crossing` returns a superset of the crossing faces, ascending: the signed distances
-    the section uses, ``(v - q)·n``, and ``v·n - q·n`` differ by round-off, which ``margin``
-    covers many times over; :func:`section_segments` then decides each candidate exactly."""
+    the section uses, ``(v - q)·n``, and ``v·n - q·n`` differ by round-off, which the window's
+    margin (1e-9 of the coordinates' scale) covers many times over; :func:`section_segments`
+    then decides each candidate exactly."""
 
     def __init__(self, part: Part, normal) -> None:
         pn = part.vertices @ np.asarray(normal, float)

@@ -193,6 +193,8 @@ class SequenceSearch:
         self.kmin, self.kmax = p.k_min, p.k_max
         self.alpha_eff = p.overhang_angle - p.overhang_margin
         self.sin_eff = math.sin(math.radians(self.alpha_eff))
+        # a facet overhangs a plane of normal n when its normal's dot with n is below this
+        self.over_dot = -self.sin_eff + 0.5 * tol.cone
         self.sin_alpha = math.sin(math.radians(p.overhang_angle))
         self.tan_step = math.tan(math.radians(p.max_step_tilt))
         self.cos_tilt = math.cos(math.radians(p.max_tilt))
@@ -579,12 +581,13 @@ class LayerStep:
             if len(over) and (not s.tolerant or not s.ledger.all_narrow(self.fid_b[over], n)):
                 self.rejected[key] = over
                 return False, None
-        idx = self.above_p0()[((cent[self.above_p0()] - q) @ n) <= 1e-3]
+        a = self.above_p0()
+        idx = a[((cent[a] - q) @ n) <= 1e-3]
         if len(idx):
             d_near = cKDTree(pts).query(cent[idx], distance_upper_bound=near_r)[0]
             idx = idx[np.isfinite(d_near)]
         dots = bp.face_normals[idx] @ n
-        bad_f = dots < -s.sin_eff + 0.5 * tol.cone
+        bad_f = dots < s.over_dot
         noise = np.zeros(0, np.int64)
         if s.tolerant and bad_f.any():
             # spec §2 rule 2: overhanging facets that form, with those of the layers before, only
@@ -619,7 +622,7 @@ class LayerStep:
         got = self._along.get(key)
         if got is None:
             a = self.above_p0()
-            over = a[(self.bp.face_normals[a] @ n) < -self.s.sin_eff + 0.5 * tol.cone]
+            over = a[(self.bp.face_normals[a] @ n) < self.s.over_dot]
             got = self._along[key] = (FaceSpans(self.bp, n), over)
         return got
 
@@ -643,7 +646,7 @@ class LayerStep:
             if attempt == 1:
                 # nothing passed the strict check (every overhanging facet a violation): try again
                 # with the feature-size tolerance, if some facet in the way is tessellation noise
-                cand = self.nb[(self.cone_normals @ s.n0) < -s.sin_eff + 0.5 * tol.cone]
+                cand = self.nb[(self.cone_normals @ s.n0) < s.over_dot]
                 cand = np.unique(np.concatenate([cand] + self.flagged)) if self.flagged else cand
                 if not len(cand):
                     break
