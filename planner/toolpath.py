@@ -108,10 +108,11 @@ def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
             widths.extend([w1] * len(rings))
         levels.append(thick[0] if len(thick) == 1 else MultiPolygon(thick))
         d += w1
-    min_area = GAP_MIN_AREA * w1 * w1
+    pieces = np.asarray(_uncovered(material, levels, w1), dtype=object)
     gaps = 0
-    for p in _uncovered(material, levels, w1):
-        if isinstance(p, Polygon) and p.area >= min_area:
+    # the pieces are mostly Boolean dust (tens of thousands a layer): their areas in one call
+    if len(pieces):
+        for p in pieces[shapely.area(pieces) >= GAP_MIN_AREA * w1 * w1]:
             for path, wid in centre_paths(p, w1):
                 loops.append(path)
                 widths.append(wid)
@@ -166,6 +167,34 @@ def boundary_distance(poly: Polygon, pts: np.ndarray) -> np.ndarray:
     return out
 
 
+def points_along(xy: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """The points at arc lengths ``at`` (mm, in any order) along the polyline ``xy`` (m, 2):
+    GEOS's ``line_interpolate_point`` (LengthIndexedLine), the same arithmetic in the same order
+    (running segment lengths, the first segment whose end lies beyond the length, the fraction
+    along it), so the same doubles; GEOS walks the line from its start for each length, n·m for
+    n lengths, this is one binary search each (``tests/test_geometry.py`` compares the two)."""
+    xy = np.asarray(xy, float)
+    at = np.asarray(at, float)
+    if len(xy) < 2:
+        return np.repeat(xy[:1], len(at), axis=0)
+    d = xy[1:] - xy[:-1]
+    seg = np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1])
+    cum = np.cumsum(seg)
+    at = np.where(at < 0.0, cum[-1] + at, at)        # GEOS: a negative length counts from the end
+    i = np.searchsorted(cum, at, side="right")
+    beyond = i >= len(seg)
+    i = np.minimum(i, len(seg) - 1)
+    start = np.where(i > 0, cum[np.maximum(i - 1, 0)], 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        frac = (at - start) / seg[i]
+        out = d[i] * frac[:, None] + xy[i]
+    out = np.where((frac >= 1.0)[:, None], xy[i + 1], out)
+    out = np.where((frac <= 0.0)[:, None], xy[i], out)
+    out[beyond] = xy[-1]
+    out[at <= 0.0] = xy[0]
+    return out
+
+
 def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray]]:
     """Open paths along the middle of a strip narrower than a bead, with the bead width at
     each point (twice the distance to the strip's edge, at most (1 + THIN)·w1: a bead squeezed a little wider).
@@ -182,7 +211,7 @@ def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray
     for ring in [strip.exterior, *strip.interiors]:
         n = max(8, int(math.ceil(ring.length / step)))
         at = np.linspace(0.0, ring.length, n, endpoint=False)
-        ring_pts.append(shapely.get_coordinates(shapely.line_interpolate_point(ring, at)))
+        ring_pts.append(points_along(np.asarray(ring.coords), at))
     pts = np.vstack(ring_pts)
     if len(pts) < 4:
         return []

@@ -87,6 +87,33 @@ def test_face_spans_give_the_same_section_as_every_face(seed):
         assert len(spans.crossing(float(q @ n))) <= max(4 * len(full.faces), 0.2 * len(part.faces))
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_points_along_is_geos_line_interpolate_point(seed):
+    """The gap fill samples strip boundaries with toolpath.points_along instead of GEOS's
+    line_interpolate_point (quadratic in the ring's length): the very same doubles, on rings
+    of offsets (arcs, near-collinear runs), with repeated vertices, at lengths 0, beyond the
+    end, between and exactly at vertices."""
+    from planner.toolpath import points_along
+    rng = np.random.default_rng(seed)
+    c = rng.normal(size=2) * 100
+    disc = shapely.Point(c).buffer(5 + 20 * rng.random(), quad_segs=16 + seed)
+    if seed % 2:                                      # an offset of a cut disc: arcs and straight runs
+        cut = disc.difference(shapely.box(-1e3, -1e3, 1e3, c[1] + rng.normal())).buffer(-0.3, quad_segs=4)
+        disc = max(shapely.get_parts(cut), key=lambda p: p.area)
+    ring = disc.exterior
+    xy = np.asarray(ring.coords)
+    if seed == 3:                                     # repeated vertices: zero-length segments
+        xy = np.insert(xy, [3, 3, 10], xy[[3, 3, 10]], axis=0)
+        ring = shapely.LinearRing(xy)
+    L = ring.length
+    seg = np.r_[0.0, np.cumsum(np.hypot(*np.diff(xy, axis=0).T))]
+    at = np.concatenate([np.linspace(0.0, L, 997, endpoint=False), rng.random(200) * L, seg,
+                         [0.0, -1.0, L, L + 1.0, np.nextafter(L, 0)]])
+    ours = points_along(xy, at)
+    geos = shapely.get_coordinates(shapely.line_interpolate_point(shapely.LineString(xy), at))
+    assert np.array_equal(ours, geos)
+
+
 @pytest.mark.parametrize("seed", range(5))
 def test_volume_below_matches_manifold3d(seed):
     rng = np.random.default_rng(seed)
