@@ -69,6 +69,8 @@ HULL_CHUNK = 8192
 REPORT_TOL = 0.5
 #: configurations checked at once (bounds the temporaries to a few hundred MB)
 CHUNK = 20_000
+#: rows of a chunk whose self-pair distances are computed at once
+PAIR_ROWS = 2048
 
 
 @dataclass(frozen=True)
@@ -328,7 +330,11 @@ class Cell:
         base = 1 + len(self.solids)
         if len(self._pairs):
             i, j = self._pairs[:, 0], self._pairs[:, 1]
-            dd = _segment_distance(A[:, i], B[:, i], A[:, j], B[:, j]) - r[i] - r[j] + (
+            # row-wise closed form: in blocks of rows, the same values with a tenth of the
+            # temporaries (the pairs' (n, P, 3) copies were the largest of a chunk)
+            dd = np.concatenate([_segment_distance(A[a:a + PAIR_ROWS, i], B[a:a + PAIR_ROWS, i],
+                                                   A[a:a + PAIR_ROWS, j], B[a:a + PAIR_ROWS, j])
+                                 for a in range(0, n, PAIR_ROWS)]) - r[i] - r[j] + (
                 self.clearance - self.self_clearance)         # on the links' clearance scale
             for col, (a, b) in enumerate(self._pairs):
                 for me, other in ((a, b), (b, a)):

@@ -740,7 +740,28 @@ def _span_nearest_feasible(span: np.ndarray, dh: Ur5Dh) -> np.ndarray:
     return np.take_along_axis(span, j[:, None], axis=1)[:, 0] * MM_PER_M
 
 
+#: poses solved at once inside :func:`_solve_poses` (the IK's temporaries are ~3.5 kB a pose)
+SOLVE_BLOCK = 4096
+
+
 def _solve_poses(TT: np.ndarray, dh: Ur5Dh, lo: np.ndarray, hi: np.ndarray, q6_ref: float) -> dict:
+    if len(TT) > SOLVE_BLOCK:             # row by row closed form: blocks give the same values
+        return _joined([_solve_block(TT[a:a + SOLVE_BLOCK], dh, lo, hi, q6_ref)
+                        for a in range(0, len(TT), SOLVE_BLOCK)], len(TT))
+    return _solve_block(TT, dh, lo, hi, q6_ref)
+
+
+def _joined(blocks: list[dict], n: int):
+    """The per-pose arrays of :func:`_solve_block` results, joined in order (other values: the first's)."""
+    first = blocks[0]
+    if isinstance(first, dict):
+        return {k: _joined([b[k] for b in blocks], n) for k in first}
+    if isinstance(first, np.ndarray) and first.ndim and sum(len(b) for b in blocks) == n:
+        return np.concatenate(blocks)
+    return first
+
+
+def _solve_block(TT: np.ndarray, dh: Ur5Dh, lo: np.ndarray, hi: np.ndarray, q6_ref: float) -> dict:
     core = _ik_core(_scale_translation(TT, 1.0 / MM_PER_M), dh, np.full(len(TT), q6_ref))
     core["meas"] = singularity_measures(core["sols"], dh)
     core["in_lim"] = core["valid"] & _has_equiv(core["sols"], lo, hi)

@@ -43,8 +43,8 @@ COLLISION_TOL = 1e-3
 #: the nozzle may come this close (mm) to the plate
 PLATE_TOL = 1e-6
 #: entries of the (samples × layers) height table computed at once by :func:`collision_check`
-#: (4M float64 = 32 MB; 256 layers at a time of 200k samples took 400 MB)
-COLLISION_BLOCK = 4_000_000
+#: (1M float64 = 8 MB and its comparisons; 256 layers at a time of 200k samples took 400 MB)
+COLLISION_BLOCK = 1_000_000
 
 
 class PreflightFailed(PlanError):
