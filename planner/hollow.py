@@ -227,33 +227,39 @@ def paper_offset(uniform, gam: BaseGeometry, r: float, l_low: float, l_up: float
     """
     if l_up <= l_low:
         return None, EMPTY
+    seen: dict[float, tuple[BaseGeometry, bool]] = {}
 
-    def good(h: BaseGeometry) -> bool:
-        return h.is_empty or overlap_ok(h, gam, r, APEX_MARGIN * APEX_AREA)[0]
+    def at(l: float) -> tuple[BaseGeometry, bool]:
+        """The hollow for offset l and whether it keeps the layer above supported (each l once:
+        the bracket and the bisection come back to offsets they have tried)."""
+        if l not in seen:
+            h = uniform(l)
+            seen[l] = (h, h.is_empty or overlap_ok(h, gam, r, APEX_MARGIN * APEX_AREA)[0])
+        return seen[l]
 
-    h = uniform(l_low)
+    h, ok = at(l_low)
     if h.is_empty:
         return None, EMPTY
-    if good(h):
+    if ok:
         return l_low, h
     lo, hi = l_low, l_up                  # lo fails; hi gives an empty hollow (supported)
     if guess is not None and lo < guess < hi:
         step = 8 * OFFSET_RESOLUTION      # bracket around the previous layer's offset
         a, b = max(lo, guess - step), min(hi, guess + step)
-        if a > lo and not good(uniform(a)):
+        if a > lo and not at(a)[1]:
             lo = a
-        if good(uniform(b)):
+        if at(b)[1]:
             hi = b
-            if a > l_low and good(uniform(a)):
+            if a > l_low and at(a)[1]:
                 hi = a
     while hi - lo > OFFSET_RESOLUTION:
         mid = 0.5 * (lo + hi)
-        if good(uniform(mid)):
+        if at(mid)[1]:
             hi = mid
         else:
             lo = mid
-    h = uniform(hi)
-    if h.is_empty or not good(h):         # l_U itself leaves an unsupported hollow: the layer is solid
+    h, ok = at(hi)
+    if h.is_empty or not ok:              # l_U itself leaves an unsupported hollow: the layer is solid
         return None, EMPTY
     return hi, h
 
