@@ -88,7 +88,7 @@ def _stage_peak_mb() -> float | None:
 def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | None = None,
               progress: StageProgress | None = None, machine: MachineConfig | None = None,
               loops_mapper: LoopsMapper | None = None, pool_map: Callable | None = None,
-              loops_stream: Callable | None = None) -> PlanResult:
+              loops_stream: Callable | None = None, preview_submit: Callable | None = None) -> PlanResult:
     """Plan a mesh file and write every artefact into ``out_dir``.
 
     On a planning error (bad input, infeasible sequence, failed preflight) ``report.json`` is
@@ -114,6 +114,11 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
     material and whose ``loops(materials, progress)`` then replaces ``loops_mapper`` (or None, to
     use it): the loops of finished layers are computed while the hollowing goes on. The same
     loops, so the same artefacts.
+
+    ``preview_submit(fn, *args)``, if given (an executor's ``submit``, e.g. a
+    :class:`planner.parallel.LocalPool`'s), draws the preview images on that executor as soon as the
+    toolpath is done, while the programs are computed here (they need only the layers and the
+    toolpath); the same images. On a planning error they are waited for and removed.
     """
     params = params or PlanParams()
     machine = machine or MachineConfig()
@@ -138,6 +143,7 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
             timings[name]["stage_peak_rss_mb"] = round(own, 1)
         say(name, 1.0, msg)
 
+    early_shots = None                 # the previews drawn by preview_submit, until collected
     try:
         t = stage("intake")
         intake = intake_file(str(mesh_path), params)
@@ -206,6 +212,8 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         # the large artefacts are compressed on threads (-j N) while the next stage computes; their
         # errors still come in the order of a sequential run (_settle)
         tp_written = background(write_toolpath, tp, out)
+        if preview_submit is not None:
+            early_shots = preview_submit(partial(render_previews, toolpath=tp), layers_doc, out)
         done("toolpath", t, f"{len(tp)} moves, {tp.meta['loops']} loops, filament {tp.e.sum() / 1000:.2f} m")
 
         t = stage("programs")
@@ -220,7 +228,8 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         ur5_written = None if prog is None else background(write_ur5_program, prog, out)
         shots = None
         try:
-            shots = background(partial(render_previews, layers_doc, out, toolpath=tp))
+            shots = early_shots or background(partial(render_previews, layers_doc, out, toolpath=tp))
+            early_shots = None
             viewer_stats = {"material_saved_pct": 100 * hcheck["hollow_volume"] / intake.part.volume,
                             "print_time_s": print_time(tp), "filament_mm": float(tp.e.sum())}
             viewer = write_viewer_data(out / VIEWER_FILE,
@@ -234,6 +243,7 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         files["viewer"] = viewer
         done("previews", t, "3 images, viewer data")
     except PlanError as exc:
+        _discard(early_shots)
         _write(out, "report", {"schema": SCHEMA_REPORT, "ok": False, "error": exc.to_dict(), "timings": timings,
                                "files": {k: v.name for k, v in files.items()}})
         raise
@@ -251,6 +261,19 @@ def render_previews(layers_doc: dict, out: Path, **kw) -> dict:
     plan's start-up, which this moves onto the previews' own thread (``-j N``)."""
     from .previews import render_previews as render
     return render(layers_doc, out, **kw)
+
+
+def _discard(shots) -> None:
+    """Wait for previews drawn elsewhere for a plan that failed after all, and remove them (the
+    report lists no images for it)."""
+    if shots is None or shots.cancel():
+        return
+    try:
+        paths = shots.result()
+    except Exception:              # the plan's own error is the one reported
+        return
+    for p in paths.values():
+        Path(p).unlink(missing_ok=True)
 
 
 def _settle(files: dict, key: str, written) -> None:

@@ -45,7 +45,8 @@ def cmd_plan(args) -> int:
             res = plan_file(args.mesh, args.out, params, progress=None if args.quiet else _progress_printer(),
                             machine=machine, loops_mapper=None if pool is None else pool.loops_mapper,
                             pool_map=None if pool is None else pool.map,
-                            loops_stream=None if pool is None else pool.loops_stream)
+                            loops_stream=None if pool is None else pool.loops_stream,
+                            preview_submit=None if pool is None else pool.submit)
     except PlanError as exc:
         sys.stderr.write(f"hollowprint plan: error [{exc.code}]: {exc.message}\n")
         return 2 if exc.user_error else 3

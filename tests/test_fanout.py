@@ -466,3 +466,30 @@ def test_background_runs_at_once_on_one_thread_and_apart_on_more():
     with parallel.threads(2):
         assert parallel.background(threading.get_ident).result() != me
         assert isinstance(parallel.background(lambda: 1 / 0).exception(), ZeroDivisionError)
+
+
+def test_previews_drawn_on_an_executor_are_removed_when_the_programs_fail(column, tmp_path, monkeypatch):
+    """``preview_submit``: the previews are drawn on an executor while the programs are computed;
+    when the UR5 program then fails, the images already drawn are waited for and removed (the
+    failed plan's report lists none), and the programs' error is the one raised."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from planner import pipeline
+    from planner.ur5_program import PreflightFailed
+    drawn, real = [], pipeline.render_previews
+
+    def recorded_previews(*a, **k):
+        out = real(*a, **k)
+        drawn.extend(out.values())
+        return out
+
+    def bad_ur5(*a, **k):
+        raise PreflightFailed("the UR5 program fails (test)")
+    monkeypatch.setattr(pipeline, "render_previews", recorded_previews)
+    monkeypatch.setattr(pipeline, "build_ur5_program", bad_ur5)
+    with ThreadPoolExecutor(1) as ex, pytest.raises(PreflightFailed):
+        plan_file(column, tmp_path / "o", PlanParams(), preview_submit=ex.submit)
+    rep = json.loads((tmp_path / "o" / "report.json").read_text())
+    assert rep["error"]["code"] == PreflightFailed.code
+    assert len(drawn) == 3 and not any(p.exists() for p in drawn)
+    assert not list((tmp_path / "o").glob("preview_*")) and not any(k.startswith("preview") for k in rep["files"])
