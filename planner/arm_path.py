@@ -209,7 +209,7 @@ def _plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.nda
         starts = range(0, len(flange), IK_CHUNK)          # chunks bound the IK's temporaries
         # on threads (-j N) the chunks' IK is solved ahead, the chain through them stays in order
         # (a chunk's poses are built once: a DensePath makes them on indexing)
-        ahead = (thread_map(lambda a: _solve_chunk(flange[a:a + IK_CHUNK], limits, q_start[5]), starts)
+        ahead = (thread_map(lambda a: _solve_chunk(flange[a:a + IK_CHUNK], limits, q_start[5]), starts, ahead=1)
                  if thread_count() > 1 else ((flange[a:a + IK_CHUNK], None) for a in starts))
         for a, (T, solved) in zip(starts, ahead):
             pf = ur5.preflight(T, q_prev, limits=limits, min_wrist=cal.min_wrist,

@@ -201,15 +201,16 @@ def thread_count() -> int:
     return _THREADS.get()
 
 
-def thread_map(fn: Callable, items: Iterable) -> Iterator:
+def thread_map(fn: Callable, items: Iterable, ahead: int = 2) -> Iterator:
     """``map(fn, items)`` in order, on the threads :func:`threads` allows (lazily: a consumer that
-    stops early cancels what has not started)."""
+    stops early cancels what has not started). At most ``ahead`` results per thread are computed
+    or held before the consumer takes them (large results: 1)."""
     n = _THREADS.get()
     items = list(items)
     if n <= 1 or len(items) <= 1:
         yield from map(fn, items)
         return
-    window = 2 * n                          # in flight at once: bounds the results held and the waste on a stop
+    window = max(1, ahead) * n              # in flight at once: bounds the results held and the waste on a stop
     with ThreadPoolExecutor(max_workers=min(n, len(items))) as ex:
         rest = iter(items)
         pending = deque(ex.submit(fn, x) for x in islice(rest, window))

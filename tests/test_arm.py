@@ -110,6 +110,25 @@ def test_elbow_down_configurations_hit_the_table():
             assert not ours
 
 
+def test_clearance_is_the_same_whatever_the_self_pair_block(monkeypatch):
+    """A chunk's self-pair distances are computed PAIR_ROWS rows at a time (its largest
+    temporaries): distances and what they are to, bit for bit those of one block."""
+    from planner import arm
+    cal = Ur5Calibration()
+    T = _line_path(cal)
+    sols, valid = ur5.ik(T[100])
+    rng = np.random.default_rng(2)
+    q = sols[np.flatnonzero(valid)][:, None, :] + rng.normal(scale=0.3, size=(1, 700, 6))
+    q = q.reshape(-1, 6)
+    cell = Cell.from_calibration(cal)
+    monkeypatch.setattr(arm, "PAIR_ROWS", 10 ** 9)
+    one = cell.clearance_of(q)
+    monkeypatch.setattr(arm, "PAIR_ROWS", 97)
+    many = cell.clearance_of(q)
+    assert np.array_equal(one.distance, many.distance) and np.array_equal(one.what, many.what)
+    assert (~one.ok).any() and one.ok.any()
+
+
 def test_an_obstacle_on_the_path_drops_the_branch_or_refuses_naming_it():
     cal = Ur5Calibration.model_validate({"cell": {"obstacles": [
         {"name": "camera", "center": [150, -120, 483], "size": [40, 40, 40]}]}})

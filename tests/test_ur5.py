@@ -442,3 +442,29 @@ def test_preflight_on_poses_solved_ahead_is_the_same():
     assert ahead["wrist_ref_used"].any()
     _same_preflight(ur5.preflight(T, q[0], solved=ahead), ur5.preflight(T, q[0]))
     assert ur5.preflight(T, q[0], solved=ahead).q_nearest[10, 5] != -2.0
+
+
+def test_poses_solved_in_blocks_equal_one_solve(monkeypatch):
+    """solve_poses works through SOLVE_BLOCK poses at a time (it bounds the IK's temporaries):
+    every array, the nested singularity measures too, equals the solve of all poses at once,
+    the degenerate wrist included."""
+    rng = np.random.default_rng(4)
+    q = rng.uniform(-3, 3, size=(997, 6))
+    q[::50, 4] = 0.0                                       # wrist singular rows
+    T = ur5.fk(q)
+    monkeypatch.setattr(ur5, "SOLVE_BLOCK", 10 ** 9)
+    whole = ur5.solve_poses(T, q6_ref=0.3)
+    monkeypatch.setattr(ur5, "SOLVE_BLOCK", 128)
+    blocks = ur5.solve_poses(T, q6_ref=0.3)
+
+    def same(a, b, key=""):
+        if isinstance(a, dict):
+            assert a.keys() == b.keys(), key
+            for k in a:
+                same(a[k], b[k], f"{key}.{k}")
+        elif isinstance(a, np.ndarray):
+            assert a.shape == b.shape and a.dtype == b.dtype and np.array_equal(a, b, equal_nan=True), key
+        else:
+            assert a == b, key
+    same(whole, blocks)
+    assert whole["wrist_ref_used"].any()
