@@ -118,7 +118,8 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
     ``preview_submit(fn, *args)``, if given (an executor's ``submit``, e.g. a
     :class:`planner.parallel.LocalPool`'s), draws the preview images on that executor as soon as the
     toolpath is done, while the programs are computed here (they need only the layers and the
-    toolpath); the same images. On a planning error they are waited for and removed.
+    toolpath); the same images. If the plan fails before they are collected, they are waited
+    for and removed.
     """
     params = params or PlanParams()
     machine = machine or MachineConfig()
@@ -228,7 +229,8 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         ur5_written = None if prog is None else background(write_ur5_program, prog, out)
         shots = None
         try:
-            shots = early_shots or background(partial(render_previews, layers_doc, out, toolpath=tp))
+            shots = early_shots if early_shots is not None else \
+                background(partial(render_previews, layers_doc, out, toolpath=tp))
             early_shots = None
             viewer_stats = {"material_saved_pct": 100 * hcheck["hollow_volume"] / intake.part.volume,
                             "print_time_s": print_time(tp), "filament_mm": float(tp.e.sum())}
@@ -243,10 +245,11 @@ def plan_file(mesh_path: str | Path, out_dir: str | Path, params: PlanParams | N
         files["viewer"] = viewer
         done("previews", t, "3 images, viewer data")
     except PlanError as exc:
-        _discard(early_shots)
         _write(out, "report", {"schema": SCHEMA_REPORT, "ok": False, "error": exc.to_dict(), "timings": timings,
                                "files": {k: v.name for k, v in files.items()}})
         raise
+    finally:
+        _discard(early_shots)          # drawn for a plan that failed after all (None once collected)
 
     report = build_report(intake, sk, layers, params, seq.stats, check, timings, hol=hol, hcheck=hcheck,
                           tp=tp, tcheck=tcheck, programs=programs, files=files, support=(sp, scheck),

@@ -746,17 +746,18 @@ SOLVE_BLOCK = 4096
 
 def _solve_poses(TT: np.ndarray, dh: Ur5Dh, lo: np.ndarray, hi: np.ndarray, q6_ref: float) -> dict:
     if len(TT) > SOLVE_BLOCK:             # row by row closed form: blocks give the same values
-        return _joined([_solve_block(TT[a:a + SOLVE_BLOCK], dh, lo, hi, q6_ref)
-                        for a in range(0, len(TT), SOLVE_BLOCK)], len(TT))
+        parts = [TT[a:a + SOLVE_BLOCK] for a in range(0, len(TT), SOLVE_BLOCK)]
+        return _joined([_solve_block(T, dh, lo, hi, q6_ref) for T in parts], [len(T) for T in parts])
     return _solve_block(TT, dh, lo, hi, q6_ref)
 
 
-def _joined(blocks: list[dict], n: int):
-    """The per-pose arrays of :func:`_solve_block` results, joined in order (other values: the first's)."""
+def _joined(blocks: list, sizes: list[int]):
+    """:func:`_solve_block` results of consecutive blocks of ``sizes`` poses as one: the per-pose
+    arrays (one row per pose of their block) joined in order, other values the first block's."""
     first = blocks[0]
     if isinstance(first, dict):
-        return {k: _joined([b[k] for b in blocks], n) for k in first}
-    if isinstance(first, np.ndarray) and first.ndim and sum(len(b) for b in blocks) == n:
+        return {k: _joined([b[k] for b in blocks], sizes) for k in first}
+    if all(isinstance(b, np.ndarray) and b.ndim and len(b) == m for b, m in zip(blocks, sizes)):
         return np.concatenate(blocks)
     return first
 
