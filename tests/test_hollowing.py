@@ -7,9 +7,11 @@ hollow volume and the closure of the hollow are recomputed from layers.json / re
 numpy, shapely and trimesh (ray casting included: there is no rtree/embree in the venv, so
 rays are intersected with the mesh's triangles here, candidates found with a k-d tree).
 
-Plans (six shared-mesh ones: bent_column, s_column closed, open_bent_column open, each with
-``hollow_mode`` paper and maximal) go through the session's ``plan_cache`` and are shared
-between xdist workers through marker and lock files, like tests/test_toolpath_programs.py.
+Plans (five shared-mesh ones: s_column and open_bent_column with ``hollow_mode`` paper and
+maximal, bent_column — closed like s_column, which has the harder top and slits — in paper mode
+only) go through the session's ``plan_cache`` (the paper ones are the default plans other modules use)
+and are shared between xdist workers through marker and lock files, like
+tests/test_toolpath_programs.py.
 
 Closure is tested twice: exactly in 2-D (each hollow prism is capped by the region of the layer
 above and rests on the region of the layer below) and with rays (no straight line from the
@@ -46,8 +48,12 @@ EXAMPLE = Path(planner.__file__).parent / "data" / "example_column.stl"
 CLOSED = ("bent_column.stl", "s_column.stl")
 OPEN = ("open_bent_column.stl",)
 MODES = ("paper", "maximal")
-#: every (mesh, mode) plan; this order spreads the first plans over two xdist workers
-PLANS = [(m, mode) for m in CLOSED + OPEN for mode in MODES]
+#: every (mesh, mode) plan; this order spreads the first plans over two xdist workers. The maximal
+#: mode runs on one closed column and the open one: on bent_column it takes the same closed-mesh
+#: code as on s_column, whose top and slits are the harder case (a bug was found there), and the
+#: suite saves a 30 s plan and its checks
+PLANS = [("s_column.stl", "paper"), ("s_column.stl", "maximal"), ("bent_column.stl", "paper"),
+         ("open_bent_column.stl", "paper"), ("open_bent_column.stl", "maximal")]
 
 
 def _key(name: str, mode: str) -> str:
@@ -879,7 +885,7 @@ def test_hollow_lies_inside_each_slab(hollow_plan, name, mode):
 # --- 4. modes compared, solid shells ----------------------------------------------------------------
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", CLOSED + OPEN)
+@pytest.mark.parametrize("name", sorted({m for m, mode in PLANS if mode == "maximal"}))
 def test_maximal_saves_at_least_as_much_as_paper(hollow_plan, name):
     saved = {}
     for mode in MODES:
@@ -930,10 +936,13 @@ def test_solid_mode_prints_everything(plan_cache):
 # --- 6. bad parameters -----------------------------------------------------------------------------
 
 def test_shell_thicker_than_the_part_prints_solid_with_a_warning(tmp_path):
-    # nothing is left to hollow: the plan prints solid and says why (it used to refuse the part)
-    res = plan_file(EXAMPLE, tmp_path, PlanParams(shell_thickness=100))
+    # nothing is left to hollow: the plan prints solid and says why (it used to refuse the part).
+    # A 12 mm column with 8 mm floor and roof shells (a small part: the rule, not the mesh, is tested)
+    from service_util import tiny_column
+    mesh = tiny_column(tmp_path / "c.stl", height=12.0, radius=4.0)
+    res = plan_file(mesh, tmp_path / "out", PlanParams(shell_thickness=8))
     assert res.hollow.mode == "solid" and all(h.hollow.is_empty for h in res.hollow.layers)
-    rep = json.loads((tmp_path / "report.json").read_text())
+    rep = json.loads((tmp_path / "out" / "report.json").read_text())
     assert rep["ok"] is True and rep["volumes"]["material_saved"] == 0.0
     assert any("shell_thickness" in w and "solid" in w for w in rep["warnings"])
 

@@ -103,9 +103,10 @@ def test_exact_volume_agrees_with_tetwild(plan_cache):
     out = plan_cache(mesh)
     layers = json.loads((out / "layers.json").read_text())["layers"]
     part = intake_file(str(mesh)).part
-    # groups of consecutive layers give slabs thick enough for a coarse tetrahedralisation,
-    # and single layers sampled along the plan
-    for a, b in [(130, 150), (100, 101), (150, 151)]:
+    # a group of consecutive layers gives a slab thick enough for a coarse tetrahedralisation, and
+    # one single tilted layer (its two planes not parallel); planar layers' slabs are checked
+    # against manifold3d in test_layer_volumes_match_manifold3d
+    for a, b in [(130, 150), (150, 151)]:
         A, B = layers[a], layers[b]
         tv = slab_volume_tetwild(part, (A["origin"], A["normal"]), (B["origin"], B["normal"]))
         ours = sum(L["volume"] for L in layers[a + 1: b + 1])

@@ -14,8 +14,6 @@ from shapely.geometry.polygon import orient
 
 import planner
 from planner.frames import to_2d, to_3d
-from planner.params import PlanParams
-from planner.pipeline import plan_file
 from planner.previews import (
     FILES,
     HOLLOW_COLOUR,
@@ -101,10 +99,9 @@ def non_background(img: np.ndarray) -> float:
 
 
 @pytest.fixture(scope="module")
-def plan_doc(tmp_path_factory) -> dict:
-    out = tmp_path_factory.mktemp("previews_plan")
-    res = plan_file(EXAMPLE, out, PlanParams())
-    return json.loads(Path(res.files["layers"]).read_text())
+def plan_doc(plan_cache) -> dict:
+    # the example's default plan, shared with the other modules that use it (plan_cache)
+    return json.loads((plan_cache(EXAMPLE) / "layers.json").read_text())
 
 
 @pytest.fixture(scope="module")

@@ -120,12 +120,14 @@ def test_the_preflight_refuses_a_segment_order_in_which_the_nozzle_hits_an_earli
     assert dc["reason"] == "collision_part" and dc["segment"] == 2 and dc["hit_segment"] == 1
     assert dc["layer"] in asm.docs[2]["layers"] and len(dc["point"]) == 3
     assert "segment 1 printed before segment 2" in ec.value.message
-    # interleaved (the planner's order) the same pieces pass it
-    sp2 = plan_segments(it.part, params)
-    ok = assemble(sp2, it.part, params, verify_segments(sp2, params))
-    tp_ok = plan_toolpath(ok.layers, [h.material for h in ok.hollow.layers], params)
-    assert nozzle_preflight(tp_ok, ok.layers, it.part, MachineConfig().nozzle,
-                            segments=[(s.mesh, np.asarray(d["layers"])) for s, d in zip(sp2.segments, ok.docs)])["ok"]
+    # interleaved (the planner's order, the fixture's plan) the same pieces pass it: its toolpath and
+    # segment meshes read back from the plan's files
+    doc = json.loads((out / "layers.json").read_text())
+    tp_ok = load_toolpath(next(out.glob("toolpath.*")))
+    seg_of = np.asarray([L["segment"] for L in doc["layers"]])
+    ok_groups = [(trimesh.load(out / d["mesh"], force="mesh"), np.flatnonzero(seg_of == d["index"]))
+                 for d in doc["segments"]]
+    assert nozzle_preflight(tp_ok, res.layers, it.part, MachineConfig().nozzle, segments=ok_groups)["ok"]
     with pytest.raises(errors.PlanError) as ei:
         build_ur5_program(tp, asm.layers, it.part, MachineConfig(), segments=groups)
     d = ei.value.details
