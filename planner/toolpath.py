@@ -108,7 +108,7 @@ def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
             widths.extend([w1] * len(rings))
         levels.append(thick[0] if len(thick) == 1 else MultiPolygon(thick))
         d += w1
-    pieces = np.asarray(_uncovered(material, levels, w1), dtype=object)
+    pieces = _uncovered(material, levels, w1)
     gaps = 0
     # the pieces are mostly Boolean dust (tens of thousands a layer): their areas in one call
     if len(pieces):
@@ -120,9 +120,10 @@ def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
     return LayerLoops(loops, widths, gaps)
 
 
-def _uncovered(material: BaseGeometry, levels: list[BaseGeometry], w1: float) -> list[Polygon]:
-    """The parts of ``material`` that no loop's bead covers, a bead covering w1/2 (mm) either side
-    of its ring; ``levels`` are the loops' polygons T_0, T_1, ... of :func:`offset_loops`.
+def _uncovered(material: BaseGeometry, levels: list[BaseGeometry], w1: float) -> np.ndarray:
+    """The parts of ``material`` that no loop's bead covers (an array of Polygons), a bead covering
+    w1/2 (mm) either side of its ring; ``levels`` are the loops' polygons T_0, T_1, ... of
+    :func:`offset_loops`.
 
     Level l's beads cover D_l − E_l, with D_l = T_l ⊕ w1/2 and E_l = T_l ⊖ w1/2. Both sequences
     are nested (T_{l+1} lies in T_l ⊖ (w1 − t), t the opening radius < w1/2), so the uncovered
@@ -132,15 +133,20 @@ def _uncovered(material: BaseGeometry, levels: list[BaseGeometry], w1: float) ->
     so each is handled on its own.
     """
     if not levels:
-        return [p for p in shapely.get_parts(material) if isinstance(p, Polygon)]
-    grown = [T.buffer(0.5 * w1, quad_segs=QUAD_SEGS) for T in levels]
-    pieces = [material.difference(grown[0])]
-    for i, T in enumerate(levels):
-        inner = T.buffer(-0.5 * w1, quad_segs=QUAD_SEGS)
-        pieces.append(inner.difference(grown[i + 1]) if i + 1 < len(levels) else inner)
-    return [p for g in pieces for p in shapely.get_parts(g) if isinstance(p, Polygon)]
+        pieces = [material]
+    else:
+        grown = [T.buffer(0.5 * w1, quad_segs=QUAD_SEGS) for T in levels]
+        pieces = [material.difference(grown[0])]
+        for i, T in enumerate(levels):
+            inner = T.buffer(-0.5 * w1, quad_segs=QUAD_SEGS)
+            pieces.append(inner.difference(grown[i + 1]) if i + 1 < len(levels) else inner)
+    # tens of thousands of parts a layer (mostly dust): kept by type in one call, not one by one
+    parts = shapely.get_parts(np.asarray(pieces, dtype=object))
+    return parts[shapely.get_type_id(parts) == POLYGON]
 
 
+#: shapely's type id of a Polygon
+POLYGON = 3
 #: boundaries with more segments than this are searched through an STR-tree of their segments
 TREE_SEGMENTS = 256
 

@@ -15,7 +15,10 @@ if [ ${#missing[@]} -gt 0 ]; then
     || echo "could not install ${missing[*]}: the tests that need them skip (or fail under CI=true)" >&2
 fi
 set +e
-.venv/bin/python -m pytest -n 2 --dist loadgroup "$@"
+# three xdist workers on two cores: with two, the cores were idle ~18 % of the run (tests waiting
+# on servers, agents and the fake controller); bench/RESULTS.md: 13 min 53 s with -n 2, 12 min 31 s
+# with -n 3 on the same clone and host
+.venv/bin/python -m pytest -n 3 --dist loadgroup "$@"
 rc=$?
 set -e
 if [ "$rc" -eq 5 ]; then

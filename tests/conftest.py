@@ -78,7 +78,7 @@ def checked_ok(mesh: Path, layers: Path) -> dict:
 
 
 #: modules whose tests share an expensive module-scoped fixture (a running service, a plan):
-#: under ``pytest -n 2 --dist loadgroup`` each runs on one worker, so the fixture is built once
+#: under ``pytest -n 3 --dist loadgroup`` each runs on one worker, so the fixture is built once
 #: (with plain ``--dist load`` every worker that gets one of its tests builds it again)
 WHOLE_MODULES = {"test_agent_motion", "test_agent_sim", "test_agent_verify", "test_chaos_regressions", "test_fanout",
                  "test_fuzz_regressions", "test_gcode", "test_machine_protocol", "test_plan_errors", "test_previews",
