@@ -7,9 +7,10 @@ hollow volume and the closure of the hollow are recomputed from layers.json / re
 numpy, shapely and trimesh (ray casting included: there is no rtree/embree in the venv, so
 rays are intersected with the mesh's triangles here, candidates found with a k-d tree).
 
-Plans (five shared-mesh ones: s_column and open_bent_column with ``hollow_mode`` paper and
-maximal, bent_column — closed like s_column, which has the harder top and slits — in paper mode
-only) go through the session's ``plan_cache`` (the paper ones are the default plans other modules use)
+Plans (four shared-mesh ones: s_column with ``hollow_mode`` paper and maximal, bent_column and
+open_bent_column in paper mode — the maximal mode's hollow is the paper one's united with the
+offset region less Γ_r, on the same sections, so the harder closed mesh, with its top and slits,
+carries it) go through the session's ``plan_cache`` (the paper ones are the default plans other modules use)
 and are shared between xdist workers through marker and lock files, like
 tests/test_toolpath_programs.py.
 
@@ -48,12 +49,14 @@ EXAMPLE = Path(planner.__file__).parent / "data" / "example_column.stl"
 CLOSED = ("bent_column.stl", "s_column.stl")
 OPEN = ("open_bent_column.stl",)
 MODES = ("paper", "maximal")
-#: every (mesh, mode) plan; this order spreads the first plans over two xdist workers. The maximal
-#: mode runs on one closed column and the open one: on bent_column it takes the same closed-mesh
-#: code as on s_column, whose top and slits are the harder case (a bug was found there), and the
-#: suite saves a 30 s plan and its checks
+#: every (mesh, mode) plan; this order spreads the first plans over the xdist workers. The maximal
+#: mode runs on s_column only: its top and slits are the harder case (a bug was found there); on
+#: bent_column and the open column it takes the same code on the same kind of sections, and each
+#: of those plans with its checks cost the suite about a minute of CPU
 PLANS = [("s_column.stl", "paper"), ("s_column.stl", "maximal"), ("bent_column.stl", "paper"),
-         ("open_bent_column.stl", "paper"), ("open_bent_column.stl", "maximal")]
+         ("open_bent_column.stl", "paper")]
+#: the modes planned for the open mesh
+OPEN_MODES = tuple(mode for m, mode in PLANS if m in OPEN)
 
 
 def _key(name: str, mode: str) -> str:
@@ -776,8 +779,7 @@ def rim_plane(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray, np.ndarray
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("mode", [pytest.param("paper"),
-                                  "maximal"])
+@pytest.mark.parametrize("mode", OPEN_MODES)
 def test_open_hollow_reaches_the_rim(hollow_plan, mode):
     """Open mesh: no roof — some hollow point sees the outside through the opening; rays that move
     away from the opening still meet material (floor and walls are closed)."""
@@ -809,7 +811,7 @@ def test_open_hollow_reaches_the_rim(hollow_plan, mode):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("mode", OPEN_MODES)
 def test_open_hollow_is_not_walled_off_at_the_opening(hollow_plan, mode):
     """In the layers whose planes cross the opening, the section is closed by a virtual segment
     on the rim's plane; no wall belongs there, so the hollow should reach it."""

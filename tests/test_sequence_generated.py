@@ -7,17 +7,27 @@ import numpy as np
 import pytest
 
 from planner import errors
+from planner.artefacts import layers_doc, write_json
+from planner.intake import intake_file
 from planner.params import PlanParams
-from planner.pipeline import plan_file
+from planner.pipeline import _orient_and_sequence, plan_file
 from tests import plan_checks
 from tests.meshgen import bent_centreline, leaning_from_base, straight_centreline, sweep, tapered_column
 
 
 def _plan(tmp_path, mesh, **params):
+    """The layer sequence of a mesh (orientation, skeleton, sequence: the stages these tests are
+    about) written as ``layers.json``, solid (M = R): the later stages are planned by the tests of
+    whole plans, here they would only cost time."""
     p = tmp_path / "m.stl"
     mesh.export(p)
     out = tmp_path / "out"
-    plan_file(p, out, PlanParams(**params))
+    out.mkdir()
+    prm = PlanParams(**params)
+    it, _, seq = _orient_and_sequence(intake_file(str(p), prm), prm, lambda name: 0.0,
+                                      lambda *a, **k: None, lambda *a: None, {})
+    assert seq.stats.get("segment_plan") is None, "one sequence expected"
+    write_json(out / "layers.json", layers_doc(it, prm, seq.layers))
     return p, out
 
 
