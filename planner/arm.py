@@ -226,6 +226,15 @@ class Cell:
         return [c.name for c in self.links]
 
     @property
+    def flange_rigid(self) -> np.ndarray:
+        """(L,) bool: links placed by the flange's pose alone — both ends in the flange frame (6) or
+        on joint 6's axis (frame 5's z axis, which that rotation leaves in place) — so at a given
+        flange pose they lie in the same place whichever IK branch reaches it."""
+        def rigid(frame: int, p) -> bool:
+            return frame == 6 or (frame == 5 and p[0] == 0.0 and p[1] == 0.0)
+        return np.array([rigid(c.fa, c.a) and rigid(c.fb, c.b) for c in self.links])
+
+    @property
     def obstacle_names(self) -> list[str]:
         """Index of :attr:`Clearance.what`: the table, the cell's solids, each link (self
         collision), then the printed part."""

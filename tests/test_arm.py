@@ -144,6 +144,34 @@ def test_an_obstacle_on_the_path_drops_the_branch_or_refuses_naming_it():
         assert "camera" in res.message and f"waypoint {res.waypoint}" in res.message
 
 
+def test_a_link_that_moves_with_the_flange_is_refused_without_trying_other_branches():
+    """An obstacle where the tool passes: at that pose of the path the tool (fixed to the flange)
+    is in the same place in every IK branch, so the path is refused at once, saying so; the
+    independent oracle agrees that the tool is within the clearance in every valid branch there."""
+    cal0 = Ur5Calibration()
+    T = _line_path(cal0)
+    cell0 = Cell.from_calibration(cal0)
+    tool = cell0.names.index("tool")
+    assert cell0.flange_rigid[tool] and not cell0.flange_rigid[cell0.names.index("forearm")]
+    # a box round the middle of the tool's capsule at waypoint 120
+    sols, valid = ur5.ik(T[120])
+    seg = cell0.segments(sols[np.flatnonzero(valid)[0]][None])[0, tool]
+    centre = 0.5 * (seg[0] + seg[1])
+    cal = Ur5Calibration.model_validate({"cell": {"obstacles": [
+        {"name": "probe", "center": centre.tolist(), "size": [8, 8, 8]}]}})
+    res = plan_joint_path(T, cal.q_start, cal, Cell.from_calibration(cal), np.zeros(len(T), int))
+    assert not res.ok and res.reason == "arm_collision" and res.what == "probe"
+    assert res.link.startswith("tool") or res.link == "wrist 3"
+    assert "moves with the flange" in res.message and len(res.dropped) == 1
+    # the oracle: every valid branch at the refused pose brings the tool within the clearance
+    calj = json.loads(cal.model_dump_json())
+    sols, valid = ur5.ik(T[res.waypoint])
+    per_branch = [cell_clearance(sols[k][None], calj) for k in np.flatnonzero(valid)]
+    assert len(per_branch) > 1
+    assert all(min(v[0] for name, v in c.items() if name.startswith("tool") or name == "wrist 3")
+               < calj["link_clearance"] for c in per_branch)
+
+
 def test_a_start_pose_inside_an_obstacle_is_refused_first():
     q = np.asarray(Ur5Calibration().q_start)
     elbow = ur5.fk_all(q)[2, :3, 3]
