@@ -256,16 +256,20 @@ def _plan_joint_path(flange: np.ndarray, q_start, cal, cell: Cell, layer: np.nda
             first_hit = JointPath(False, reason="arm_collision", waypoint=i, link=cell.names[j],
                                   what=cell.obstacle_names[int(cl.what[s, j])], clearance=cl, index=I,
                                   message=msg + " (IK " + branch_name(k) + ")", dropped=dropped)
-        if cell.flange_rigid[j] and np.array_equal(Q[s], q[i]):
+        allowed = [b for b in allowed if b != k]
+        rigid = bool(cell.flange_rigid[j]) and np.array_equal(Q[s], q[i])
+        if rigid and len(dropped) == 1:
             # at a pose of the path itself (not a joint-space blend between two) a link that moves
             # with the flange is where the pose puts it in every IK branch: none can keep it clear
             first_hit.message += (f"; the {cell.names[j]} moves with the flange, so every IK branch puts it "
                                   "in the same place there")
             return first_hit
-        allowed = [b for b in allowed if b != k]
-        if not allowed:
+        if rigid or not allowed:
             others = "; ".join(f"{branch_name(d['branch'])}: the {d['link']} at waypoint {d['waypoint']} "
                                f"(the {d['what']})" for d in dropped[1:])
+            if rigid:
+                others += (f", which moves with the flange: every IK branch puts it in the same place at "
+                           f"waypoint {i}")
             first_hit.message += "; no IK branch keeps every link clear" + (f" ({others})" if others else "")
             return first_hit
 
