@@ -142,11 +142,9 @@ def _uncovered(material: BaseGeometry, levels: list[BaseGeometry], w1: float) ->
             pieces.append(inner.difference(grown[i + 1]) if i + 1 < len(levels) else inner)
     # tens of thousands of parts a layer (mostly dust): kept by type in one call, not one by one
     parts = shapely.get_parts(np.asarray(pieces, dtype=object))
-    return parts[shapely.get_type_id(parts) == POLYGON]
+    return parts[shapely.get_type_id(parts) == shapely.GeometryType.POLYGON]
 
 
-#: shapely's type id of a Polygon
-POLYGON = 3
 #: boundaries with more segments than this are searched through an STR-tree of their segments
 TREE_SEGMENTS = 256
 
