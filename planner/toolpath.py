@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
+from scipy.spatial import Delaunay, QhullError
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
@@ -93,6 +94,7 @@ def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
     material = material.simplify(MATERIAL_SIMPLIFY * w1)
     d = 0.5 * w1
     levels = []                            # T_l: the loops' polygons at offset level l
+    offsets = []                           # O_l: the offset T_l was opened from
     while True:
         off = material.buffer(-d, quad_segs=QUAD_SEGS)
         if off.is_empty or off.area <= 0:
@@ -102,13 +104,14 @@ def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
         thick = [p for p in shapely.get_parts(opened) if isinstance(p, Polygon) and p.area > 0]
         if not thick:
             break
-        for p in thick:
-            rings = _rings(p.simplify(LOOP_SIMPLIFY * w1, preserve_topology=True))
+        for p in _simplified(thick, LOOP_SIMPLIFY * w1):
+            rings = _rings(p)
             loops.extend(rings)
             widths.extend([w1] * len(rings))
         levels.append(thick[0] if len(thick) == 1 else MultiPolygon(thick))
+        offsets.append(off)
         d += w1
-    pieces = _uncovered(material, levels, w1)
+    pieces = _uncovered(material, levels, offsets, w1)
     gaps = 0
     # the pieces are mostly Boolean dust (tens of thousands a layer): their areas in one call
     if len(pieces):
@@ -120,10 +123,26 @@ def offset_loops(material: BaseGeometry, w1: float) -> LayerLoops:
     return LayerLoops(loops, widths, gaps)
 
 
-def _uncovered(material: BaseGeometry, levels: list[BaseGeometry], w1: float) -> np.ndarray:
+def _simplified(polys: list[Polygon], tol: float) -> np.ndarray:
+    """Each polygon simplified to ``tol`` (mm) by Douglas–Peucker, its rings kept valid: GEOS's
+    topology-preserving simplifier checks every step against every segment (0.76 s for the
+    s-column's 1,544 loop polygons, against 0.05 s); its rings are plain Douglas–Peucker's
+    wherever that result is valid (all of those polygons, up to where each ring starts), so the
+    plain result is kept where it is valid and only the others take the careful one."""
+    arr = np.asarray(polys, dtype=object)
+    out = shapely.simplify(arr, tol, preserve_topology=False)
+    bad = (shapely.get_type_id(out) != shapely.GeometryType.POLYGON) | ~shapely.is_valid(out) | shapely.is_empty(out)
+    if bad.any():
+        out[bad] = shapely.simplify(arr[bad], tol, preserve_topology=True)
+    return out
+
+
+def _uncovered(material: BaseGeometry, levels: list[BaseGeometry], offsets: list[BaseGeometry],
+               w1: float) -> np.ndarray:
     """The parts of ``material`` that no loop's bead covers (an array of Polygons), a bead covering
     w1/2 (mm) either side of its ring; ``levels`` are the loops' polygons T_0, T_1, ... of
-    :func:`offset_loops`.
+    :func:`offset_loops`, ``offsets`` the offsets O_l they were opened from (T_l = O_l opened by
+    t = THIN·w1/2).
 
     Level l's beads cover D_l − E_l, with D_l = T_l ⊕ w1/2 and E_l = T_l ⊖ w1/2. Both sequences
     are nested (T_{l+1} lies in T_l ⊖ (w1 − t), t the opening radius < w1/2), so the uncovered
@@ -131,14 +150,20 @@ def _uncovered(material: BaseGeometry, levels: list[BaseGeometry], w1: float) ->
     differences of two polygons each instead of a union of every loop's band, which cost 54 ms a
     layer on the s-column (bench/RESULTS.md, issue #7). The pieces lie at least w1/2 − t apart,
     so each is handled on its own.
+
+    E_l is eroded from O_l: eroding an opening by at least its radius erodes the set itself
+    ((O ⊖ t ⊕ t) ⊖ r = O ⊖ r for r ≥ t), and O_l lacks the arcs the opening puts at every convex
+    corner, which made this erosion and the difference after it most of the pieces' time (the
+    s-column's 1,478 levels: 4.0 s -> 2.5 s for the same strips to 0.09 mm² of 549,
+    bench/RESULTS.md).
     """
     if not levels:
         pieces = [material]
     else:
         grown = [T.buffer(0.5 * w1, quad_segs=QUAD_SEGS) for T in levels]
         pieces = [material.difference(grown[0])]
-        for i, T in enumerate(levels):
-            inner = T.buffer(-0.5 * w1, quad_segs=QUAD_SEGS)
+        for i in range(len(levels)):
+            inner = offsets[i].buffer(-0.5 * w1, quad_segs=QUAD_SEGS)
             pieces.append(inner.difference(grown[i + 1]) if i + 1 < len(levels) else inner)
     # tens of thousands of parts a layer (mostly dust): kept by type in one call, not one by one
     parts = shapely.get_parts(np.asarray(pieces, dtype=object))
@@ -199,17 +224,43 @@ def points_along(xy: np.ndarray, at: np.ndarray) -> np.ndarray:
     return out
 
 
+def voronoi_of_samples(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The finite Voronoi diagram of points ``pts`` (n, 2), from their Delaunay triangulation: its
+    vertices (t, 2) are the triangles' circumcentres, each as far (``radius``, (t,)) from the three
+    points of its triangle and nearer to none, and its edges (e, 2; vertex indices) join the
+    circumcentres of triangles that share a side. SciPy's ``Voronoi`` gives the same diagram (it
+    merges the centres of cocircular points, which this keeps as coincident vertices joined by an
+    edge of length ~0), but builds its ridges as Python lists and leaves the radii to a distance
+    query of each vertex against the strip's boundary (1.1 s of the bent column's 4.7 s of gap fill
+    besides the triangulation, bench/RESULTS.md): here both are array arithmetic. A degenerate
+    triangle's centre is not finite; callers drop it with the vertices outside their region."""
+    tri = Delaunay(pts)
+    p = pts[tri.simplices]                                   # (t, 3, 2)
+    a = p[:, 0]
+    ba, ca = p[:, 1] - a, p[:, 2] - a
+    bb = ba[:, 0] * ba[:, 0] + ba[:, 1] * ba[:, 1]
+    cc = ca[:, 0] * ca[:, 0] + ca[:, 1] * ca[:, 1]
+    d = 2.0 * (ba[:, 0] * ca[:, 1] - ba[:, 1] * ca[:, 0])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ux = (ca[:, 1] * bb - ba[:, 1] * cc) / d
+        uy = (ba[:, 0] * cc - ca[:, 0] * bb) / d
+    vertices = a + np.stack([ux, uy], axis=1)
+    radius = np.sqrt(ux * ux + uy * uy)
+    t = np.repeat(np.arange(len(tri.neighbors)), 3)
+    u = tri.neighbors.ravel()
+    keep = u > t                                             # each shared side once; -1: the hull
+    return vertices, radius, np.stack([t[keep], u[keep]], axis=1)
+
+
 def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray]]:
     """Open paths along the middle of a strip narrower than a bead, with the bead width at
     each point (twice the distance to the strip's edge, at most (1 + THIN)·w1: a bead squeezed a little wider).
 
     The middle is the strip's medial axis, taken from the Voronoi diagram of its densely
-    sampled boundary: Voronoi edges whose ends lie inside the strip and at least
-    ``SPUR_FRACTION`` of the strip's largest half-width from its edge (spurs into the corners
-    are dropped), merged into polylines. Returns [(points (m, 2), widths (m,)), ...].
+    sampled boundary (:func:`voronoi_of_samples`): Voronoi edges whose ends lie inside the strip
+    and at least ``SPUR_FRACTION`` of the strip's largest half-width from its samples (spurs into
+    the corners are dropped), merged into polylines. Returns [(points (m, 2), widths (m,)), ...].
     """
-    from scipy.spatial import Voronoi
-
     step = 0.125 * w1
     ring_pts = []
     for ring in [strip.exterior, *strip.interiors]:
@@ -220,21 +271,27 @@ def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray
     if len(pts) < 4:
         return []
     try:
-        vor = Voronoi(pts)
-    except Exception:                     # degenerate (collinear) samples: nothing to fill
+        V, rad, rv = voronoi_of_samples(pts)
+    except QhullError:                    # degenerate (collinear) samples: nothing to fill
         return []
-    rv = np.asarray(vor.ridge_vertices)
-    rv = rv[(rv >= 0).all(axis=1)]
-    V = vor.vertices
-    inside = shapely.contains_xy(strip, V[:, 0], V[:, 1])
+    finite = np.isfinite(V).all(axis=1)
+    inside = np.zeros(len(V), dtype=bool)
+    inside[finite] = shapely.contains_xy(strip, V[finite, 0], V[finite, 1])
     if not inside.any():
         return []
-    rad = np.zeros(len(V))
-    rad[inside] = boundary_distance(strip, V[inside])
+    rad = np.where(inside, rad, 0.0)       # to the nearest sample
     rmax = float(rad.max())
     if rmax <= 0:
         return []
-    keep_v = inside & (rad >= SPUR_FRACTION * rmax)
+    # spurs: a vertex nearer the edge than SPUR_FRACTION of the largest half-width. A vertex is at
+    # most step/2 farther from the samples than from the edge (every point of a ring lies within
+    # step/2 of a sample), so only those that the samples put less than step/2 above the line
+    # need their distance to the edge itself: near a corner between samples it is far less
+    thr = SPUR_FRACTION * rmax
+    near = inside & (rad >= thr) & (rad < thr + 0.5 * step)
+    if near.any():
+        rad[near] = boundary_distance(strip, V[near])
+    keep_v = inside & (rad >= thr)
     rv = rv[keep_v[rv].all(axis=1)]
     out = []
     if len(rv):
@@ -250,6 +307,7 @@ def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray
     if not out:
         # a blob about a bead across: one short stroke through its widest point along its long axis
         c = V[inside][np.argmax(rad[inside])]
+        rmax = float(boundary_distance(strip, c[None])[0])     # to the edge, not to the samples
         xy = shapely.get_coordinates(strip.exterior)
         d = xy - xy.mean(axis=0)
         axis = np.linalg.svd(d, full_matrices=False)[2][0]
