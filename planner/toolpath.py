@@ -232,9 +232,15 @@ def voronoi_of_samples(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndar
     merges the centres of cocircular points, which this keeps as coincident vertices joined by an
     edge of length ~0), but builds its ridges as Python lists and leaves the radii to a distance
     query of each vertex against the strip's boundary (1.1 s of the bent column's 4.7 s of gap fill
-    besides the triangulation, bench/RESULTS.md): here both are array arithmetic. A degenerate
-    triangle's centre is not finite; callers drop it with the vertices outside their region."""
-    tri = Delaunay(pts)
+    besides the triangulation, bench/RESULTS.md): here both are array arithmetic.
+
+    The triangulation is qhull's joggled one (``QJ``, its fixed seed: the same triangles every
+    run): a round strip's samples lie on two circles, each all cocircular, and merging those facets
+    took qhull 37 ms a strip of a straight cylinder's layer, six times the joggled triangulation's.
+    Where points are cocircular it picks one of the equally valid triangulations; the centres are
+    computed from the points themselves. A degenerate triangle (collinear points on the hull)
+    has a centre far away or none; callers drop those with the vertices outside their region."""
+    tri = Delaunay(pts, qhull_options="QJ")
     p = pts[tri.simplices]                                   # (t, 3, 2)
     a = p[:, 0]
     ba, ca = p[:, 1] - a, p[:, 2] - a

@@ -150,13 +150,15 @@ def test_cone_membership_and_closest_direction():
     assert empty.closest(z) is None or not empty.contains(empty.closest(z))
 
 
-@pytest.mark.parametrize("case", ["random", "grid", "strip"])
+@pytest.mark.parametrize("case", ["random", "grid", "ring", "strip"])
 def test_voronoi_of_samples_is_scipys_voronoi(case):
     """The gap fill's Voronoi diagram (circumcentres of the Delaunay triangles, their radii, the
     edges between neighbouring triangles) is SciPy's ``Voronoi`` of the same points: the same
     finite vertices and ridges, each vertex as far from its nearest input point as its radius
-    says (a KD-tree, not the triangulation). On a grid (cocircular points) SciPy merges the centres
-    of a square's two triangles: ours are coincident there, joined by an edge of length ~0."""
+    says (a KD-tree, not the triangulation). On a grid or a round strip (cocircular and collinear
+    points) SciPy merges the centres of cocircular triangles: ours are coincident there, joined by
+    edges of length ~0; the joggled triangulation's slivers along the straight hull have their centres far outside
+    (or none): compared inside the points' bounding box, where the gap fill looks."""
     from scipy.spatial import Voronoi, cKDTree
 
     from planner.toolpath import voronoi_of_samples
@@ -165,27 +167,34 @@ def test_voronoi_of_samples_is_scipys_voronoi(case):
         pts = rng.uniform(-5, 5, (400, 2))
     elif case == "grid":
         pts = np.stack(np.meshgrid(np.arange(12.0), np.arange(9.0)), axis=-1).reshape(-1, 2) * 0.3
+    elif case == "ring":                  # a round strip: two concentric circles, each sampled evenly
+        a = np.linspace(0, 2 * np.pi, 300, endpoint=False)
+        pts = np.vstack([np.c_[np.cos(a), np.sin(a)] * 5.0, np.c_[np.cos(a), np.sin(a)][::2] * 5.4]) + [3.0, -1.0]
     else:                                 # a gap-fill strip's two sampled sides, slightly apart
         x = np.linspace(0, 10, 200)
         pts = np.vstack([np.c_[x, 0.02 * np.sin(x)], np.c_[x[::-1] + 0.013, 0.37 + 0.05 * np.cos(x)]])
     V, rad, edges = voronoi_of_samples(pts)
-    fin = np.isfinite(V).all(axis=1)
-    assert fin.all()
-    near, _ = cKDTree(pts).query(V)
-    assert np.allclose(rad, near, rtol=1e-9, atol=1e-12)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    box = lambda X: np.isfinite(X).all(axis=1) & np.all((X > lo) & (X < hi), axis=1)
+    mine = box(V)
+    near, _ = cKDTree(pts).query(V[mine])
+    assert np.allclose(rad[mine], near, rtol=1e-9, atol=1e-12)
     vor = Voronoi(pts)
+    theirs = box(vor.vertices)
     tol = 1e-7 * np.ptp(pts)
-    to_scipy, i_s = cKDTree(vor.vertices).query(V)
-    assert to_scipy.max() <= tol, "a circumcentre that is no Voronoi vertex"
-    from_scipy, _ = cKDTree(V).query(vor.vertices)
+    to_scipy, i_s = cKDTree(vor.vertices).query(np.where(mine[:, None], V, 0.0))
+    assert to_scipy[mine].max() <= tol, "a circumcentre that is no Voronoi vertex"
+    from_scipy, _ = cKDTree(V[mine]).query(vor.vertices[theirs])
     assert from_scipy.max() <= tol, "a Voronoi vertex that no triangle has"
-    ridges = {tuple(sorted(r)) for r in vor.ridge_vertices if min(r) >= 0}
-    ours = {tuple(sorted(e)) for e in i_s[edges] if e[0] != e[1]}
+    ridges = {tuple(sorted(r)) for r in vor.ridge_vertices if min(r) >= 0 and theirs[r].all()}
+    inner = edges[mine[edges].all(axis=1)]
+    ours = {tuple(sorted(e)) for e in i_s[inner] if e[0] != e[1]}
     assert ours == ridges
-    if case == "grid":
-        assert len(V) > len(vor.vertices) and np.any(i_s[edges][:, 0] == i_s[edges][:, 1])
-    else:
-        assert len(V) == len(vor.vertices) and len(edges) == len(ridges)
+    if case in ("grid", "ring"):
+        assert mine.sum() > theirs.sum() and np.any(i_s[inner][:, 0] == i_s[inner][:, 1])
+    else:                                 # in general position: one to one, hull included
+        assert len(V) == len(vor.vertices)
+        assert len(edges) == sum(1 for r in vor.ridge_vertices if min(r) >= 0)
 
 
 def test_boundary_distance_through_the_segment_tree_equals_geos():
