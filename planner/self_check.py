@@ -142,8 +142,13 @@ def check_toolpath(tp: Toolpath, layers: list[Layer], hol: HollowResult, params:
                 problems.append(f"layer {i}: {int((~inside).sum())} support moves end outside the layer's support")
     worst_out = 0.0
     per_layer = []
+    # each layer's print moves: a slice of them where the layers come in order (they do, a layer
+    # after the other: one search instead of a scan of every move per layer, 3.3 s at 1,821 layers)
+    lay = tp.layer[pr]
+    ordered = bool(np.all(lay[1:] >= lay[:-1]))
+    bounds = np.searchsorted(lay, np.arange(len(layers) + 1)) if ordered else None
     for i, (L, h) in enumerate(zip(layers, hol.layers)):
-        sel = pr[tp.layer[pr] == i]
+        sel = pr[bounds[i]:bounds[i + 1]] if ordered else pr[lay == i]
         u, v = plane_frame(L.normal)
         d = tp.pos[sel] - L.origin
         x, y = d @ u, d @ v
