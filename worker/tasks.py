@@ -8,8 +8,9 @@ Retries happen only for transient infrastructure errors (database or store unrea
 from __future__ import annotations
 
 import logging
+import threading
 
-from celery.signals import worker_ready, worker_shutdown
+from celery.signals import worker_process_init, worker_ready, worker_shutdown
 
 from service.settings import get_settings
 from service.store import StoreError, open_store
@@ -36,6 +37,23 @@ def _start_reconciler(sender=None, **_kw) -> None:
     settings = get_settings()
     _reconciler = Reconciler(settings, app, open_store(settings))
     _reconciler.start()
+
+
+@worker_process_init.connect
+def _load_planner(sender=None, **_kw) -> None:
+    """A pool process loads the planner as it starts, on a thread (Celery gives a new process only
+    a few seconds to report itself ready): its first task then does not wait for the imports, about
+    a second of CPU. For a helper's first fan-out chunk that second was long enough for the head to
+    compute every chunk of a small job itself."""
+    threading.Thread(target=_import_planner, name="planner-import", daemon=True).start()
+
+
+def _import_planner() -> None:
+    try:
+        import planner.fanout  # noqa: F401  (the chunks' loops)
+        import planner.pipeline  # noqa: F401  (the plan task)
+    except Exception:                      # a broken install: the first task reports it as well
+        log.exception("loading the planner failed")
 
 
 @worker_shutdown.connect
