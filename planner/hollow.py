@@ -30,7 +30,7 @@ kept), and the hollow is what is left.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -335,7 +335,7 @@ def slab_surface(part: Part, layers: list[Layer], i: int, wall: float) -> BaseGe
 
 
 def slab_bands(part: Part, layers: list[Layer], which: list[int], wall: float,
-               map_fn: Callable | None = None) -> dict[int, BaseGeometry]:
+               map_fn: Callable | None = None) -> Mapping[int, BaseGeometry]:
     """:func:`slab_surface` of the layers ``which``, through ``map_fn(fn, chunks, walls)`` (an
     executor's ``map``; the outlines are sent, WKB comes back: the same geometries as here)."""
     return slab.bands(part, layers, which, wall, map_fn)
@@ -392,7 +392,8 @@ def hollow_layers(part: Part, layers: list[Layer], params: PlanParams, map_fn: C
     """Top-down support-free hollowing of a layer sequence (see the module docstring).
 
     ``map_fn`` (an executor's ``map``), if given, computes the layers' slab bands
-    (:func:`slab_bands`, independent per layer) on its workers first; the result is the same.
+    (:func:`slab_bands`, independent per layer) on its workers, top layer first, while the layers
+    above are hollowed; the result is the same.
     ``on_material(i, material)``, if given, is called as soon as layer i's material is final (top
     down), with the object the result holds: the next stage may start on it meanwhile
     (:class:`planner.parallel.LoopsStream`)."""

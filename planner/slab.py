@@ -38,7 +38,7 @@ of the outline.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -347,28 +347,52 @@ def _chunk_of(part: Part, items: list) -> dict:
 
 
 def bands(part: Part, layers, which: list[int], wall: float,
-          map_fn: Callable | None = None) -> dict[int, BaseGeometry]:
+          map_fn: Callable | None = None) -> Mapping[int, BaseGeometry]:
     """The band of each layer in ``which``; with ``map_fn`` (an executor's ``map``) the outlines and
     buffers on its workers (each task a sub-mesh of the faces its layers' slabs touch; WKB comes
-    back: the same geometries as here). The slab faces and the distances are found here."""
+    back: the same geometries as here). The slab faces and the distances are found here.
+
+    With ``map_fn`` the result is a :class:`LazyBands`: the tasks go out top layer first (the
+    hollowing's order) and a band is waited for only when it is asked for, so the hollowing starts
+    on the top layers while the workers still compute the bands below (it waited for all of them)."""
     if map_fn is None:
         return {i: band(outline(part, layers, i), wall) for i in which}
+    order = sorted(which, reverse=True)
 
     def chunk(a: int) -> dict:
         # a chunk at a time: its layers' distances to every vertex are cut down to its sub-mesh
         # at once (all layers' would be 2 × 8 bytes × vertices × layers: 1.5 GB at 1M faces)
         items = []
-        for i in which[a:a + BAND_CHUNK]:
+        for i in order[a:a + BAND_CHUNK]:
             s0, s1 = _distances(part, layers, i)
             items.append((_planes(layers, i), slab_faces(part, s0, s1), s0, s1))
         return _chunk_of(part, items)
 
-    chunks = (chunk(a) for a in range(0, len(which), BAND_CHUNK))
-    n_chunks = -(-len(which) // BAND_CHUNK)
-    out: dict[int, BaseGeometry] = {}
-    k = 0
-    for res in map_fn(_bands_chunk, chunks, [float(wall)] * n_chunks):
-        for wkb in res:
-            out[which[k]] = shapely.from_wkb(wkb)
-            k += 1
-    return out
+    chunks = (chunk(a) for a in range(0, len(order), BAND_CHUNK))
+    n_chunks = -(-len(order) // BAND_CHUNK)
+    return LazyBands(order, map_fn(_bands_chunk, chunks, [float(wall)] * n_chunks))
+
+
+class LazyBands(Mapping):
+    """The bands of :func:`bands` as its workers return them: ``order`` is the layers' order in the
+    results (``results`` yields a list of WKB per task, in order); asking for a layer waits for the
+    tasks up to its own, and a worker's error is raised there."""
+
+    def __init__(self, order: list[int], results: Iterator[list[bytes]]) -> None:
+        self._order = list(order)
+        self._results = iter(results)
+        self._got: dict[int, BaseGeometry] = {}
+        self._k = 0
+
+    def __getitem__(self, i: int) -> BaseGeometry:
+        while i not in self._got and self._k < len(self._order):
+            for wkb in next(self._results):
+                self._got[self._order[self._k]] = shapely.from_wkb(wkb)
+                self._k += 1
+        return self._got[i]
+
+    def __iter__(self) -> Iterator[int]:
+        return iter(self._order)
+
+    def __len__(self) -> int:
+        return len(self._order)
