@@ -196,6 +196,14 @@ def overlap_ok(hollow: BaseGeometry, gam: BaseGeometry, r: float, allowance: flo
     for ``APEX_MARGIN`` of the allowance, so that the written (rounded) plan keeps inside it."""
     if hollow.is_empty or gam.is_empty:
         return True, 0.0
+    try:
+        # a hollow that keeps off Γ_r (every supported try of the bisection) needs no overlay: the
+        # predicate is a fraction of the intersection's cost (the overlap would be empty: the same)
+        shapely.prepare(gam)
+        if not shapely.intersects(gam, hollow):
+            return True, 0.0
+    except shapely.errors.GEOSException:
+        pass                                   # invalid input: the overlay below repairs it
     ov = _isect(hollow, gam)
     a = ov.area
     if a <= 1e-12:
