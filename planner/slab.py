@@ -210,17 +210,33 @@ def outline_of(part: Part, S: np.ndarray, s0: np.ndarray, s1: np.ndarray, planes
     rest = np.concatenate([below, clipped])
     if len(rest) and len(own):
         rest = rest[~_same(rest, own)]          # a prism along n: its cuts coincide
-        if len(rest) > NEAR_SHARE * len(own):   # a wall along n: most of it on the section
+        if len(rest) > NEAR_SHARE * len(own) or _mostly_near(rest, own, NEAR):   # a wall along n
             rest = rest[~_near(rest, own, NEAR)]
     keep = ~flat
     lift = np.stack([s0[part.faces[S[keep]]], s1[part.faces[S[keep]]]], axis=-1)
     return SlabOutline(np.concatenate([own, rest]), tri[keep], lift)
 
 
-#: the clipped edges and the lower cut are tested against the layer's own cut only when they are
-#: this many times as many segments (a wall along n: folds, edges seen edge-on); a leaning wall's
-#: lower cut lies apart from the upper one, and the test would cost more than it saves
+#: the clipped edges and the lower cut are tested against the layer's own cut when they are this
+#: many times as many segments (a wall along n: folds, edges seen edge-on), or when most of a sample
+#: of them lies near it (:func:`_mostly_near`); a leaning wall's lower cut lies apart from the upper
+#: one, and the test would cost more than it saves
 NEAR_SHARE = 1.5
+#: segments of the sample :func:`_mostly_near` looks at
+NEAR_SAMPLE = 32
+
+
+def _mostly_near(segs: np.ndarray, ref: np.ndarray, tol: float) -> bool:
+    """Whether at least half of up to ``NEAR_SAMPLE`` evenly spaced segments of ``segs`` have their
+    midpoint within ``tol`` of ``ref``: a wall along n whose facets come in rows, whose lower cut and
+    row edges are 1.5 times its own cut (a straight cylinder's slab inside one row of facets; the
+    share rule left them to the band's union: 460 capsules, 29 ms a layer, bench/RESULTS.md).
+    Only decides whether :func:`_near` runs; what it drops is its own verdict."""
+    k = np.unique(np.linspace(0, len(segs) - 1, min(NEAR_SAMPLE, len(segs))).astype(np.int64))
+    mid = 0.5 * (segs[k, 0] + segs[k, 1])
+    _, d = shapely.STRtree(shapely.linestrings(ref)).query_nearest(shapely.points(mid), return_distance=True,
+                                                                   all_matches=False)
+    return bool(2 * np.count_nonzero(d <= tol) >= len(k))
 
 
 def _same(segs: np.ndarray, ref: np.ndarray) -> np.ndarray:

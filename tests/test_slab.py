@@ -104,6 +104,21 @@ def test_a_box_seen_along_its_walls():
     assert top.area > 60 and len(top.interiors) == 0                 # the top face lies in the slab
 
 
+def test_a_cylinder_whose_facets_come_in_rows():
+    """A wall along n split into rows of facets (a subdivided cylinder): inside a row the lower cut
+    and the row's edges are 1.5 times the layer's own cut, and lie on it: they are left to it (the
+    outline is the section alone, as trimesh cuts it), and the band is still F ⊕ wall."""
+    cyl = trimesh.creation.cylinder(radius=5.0, height=10.0, sections=64)
+    cyl.apply_translation([0, 0, 5.0])
+    cyl = cyl.subdivide().subdivide()
+    part = part_of(cyl)
+    layers = flat_layers(10.0, 0.1)
+    assert_matches_oracle(part, layers, [5, 27])
+    for i in (5, 27):
+        section = trimesh.intersections.mesh_plane(cyl, [0, 0, 1], layers[i].origin)
+        assert len(slab.outline(part, layers, i).segments) == len(section)
+
+
 def test_a_tube_and_a_sphere_on_tilted_planes():
     tube = trimesh.creation.annulus(r_min=3, r_max=5, height=6, sections=48)
     tube.apply_translation([0, 0, 3])
