@@ -8,9 +8,8 @@ Retries happen only for transient infrastructure errors (database or store unrea
 from __future__ import annotations
 
 import logging
-import threading
 
-from celery.signals import worker_process_init, worker_ready, worker_shutdown
+from celery.signals import worker_init, worker_ready, worker_shutdown
 
 from service.settings import get_settings
 from service.store import StoreError, open_store
@@ -39,16 +38,13 @@ def _start_reconciler(sender=None, **_kw) -> None:
     _reconciler.start()
 
 
-@worker_process_init.connect
+@worker_init.connect
 def _load_planner(sender=None, **_kw) -> None:
-    """A pool process loads the planner as it starts, on a thread (Celery gives a new process only
-    a few seconds to report itself ready): its first task then does not wait for the imports, about
-    a second of CPU. For a helper's first fan-out chunk that second was long enough for the head to
-    compute every chunk of a small job itself."""
-    threading.Thread(target=_import_planner, name="planner-import", daemon=True).start()
-
-
-def _import_planner() -> None:
+    """The worker's main process loads the planner before its pool starts, and the pool's processes
+    inherit it (forked): no task waits ~1 s for the imports (a helper's first fan-out chunk waited
+    that long, long enough for the head to compute every chunk of a small job itself), and the pool's
+    processes share those pages. (Importing on a thread in each pool process instead raced the first
+    task's own import of the same modules: shapely half-initialised, a job that never ran.)"""
     try:
         import planner.fanout  # noqa: F401  (the chunks' loops)
         import planner.pipeline  # noqa: F401  (the plan task)
