@@ -264,8 +264,8 @@ def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray
 
     The middle is the strip's medial axis, taken from the Voronoi diagram of its densely
     sampled boundary (:func:`voronoi_of_samples`): Voronoi edges whose ends lie inside the strip
-    and at least ``SPUR_FRACTION`` of the strip's largest half-width from its samples (spurs into
-    the corners are dropped), merged into polylines. Returns [(points (m, 2), widths (m,)), ...].
+    and at least ``SPUR_FRACTION`` of the strip's largest half-width (to its samples) from its edge
+    (spurs into the corners are dropped), merged into polylines. Returns [(points (m, 2), widths (m,)), ...].
     """
     step = 0.125 * w1
     ring_pts = []
@@ -313,17 +313,17 @@ def centre_paths(strip: Polygon, w1: float) -> list[tuple[np.ndarray, np.ndarray
     if not out:
         # a blob about a bead across: one short stroke through its widest point along its long axis
         c = V[inside][np.argmax(rad[inside])]
-        rmax = float(boundary_distance(strip, c[None])[0])     # to the edge, not to the samples
+        r_c = float(boundary_distance(strip, c[None])[0])      # to the edge, not to the samples
         xy = shapely.get_coordinates(strip.exterior)
         d = xy - xy.mean(axis=0)
         axis = np.linalg.svd(d, full_matrices=False)[2][0]
         ext = float(np.ptp(d @ axis))
-        half = max(0.5 * (ext - 2.0 * rmax), 0.05 * w1)
+        half = max(0.5 * (ext - 2.0 * r_c), 0.05 * w1)
         stroke = shapely.LineString([c - half * axis, c + half * axis]).intersection(strip)
         piece = min((g for g in shapely.get_parts(stroke) if g.geom_type == "LineString"),
                     key=lambda g: g.distance(shapely.Point(c)), default=None)
         seg = shapely.get_coordinates(piece) if piece is not None and piece.length > 0 else np.array([c, c])
-        out.append((seg[[0, -1]], np.full(2, min(2.0 * rmax, (1.0 + THIN) * w1))))
+        out.append((seg[[0, -1]], np.full(2, min(2.0 * r_c, (1.0 + THIN) * w1))))
     return out
 
 
